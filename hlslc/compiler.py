@@ -1,0 +1,124 @@
+"""The pipeline in one place: source -> preprocess -> parse -> lower -> IR module.
+
+Everything a command or a test needs to turn HLSL into a checked `ir.Module` goes through
+`compile_file` / `compile_source`; backends take the module from here.  Errors in the input
+raise `CompileError` (carrying every diagnostic); warnings come back in `Compiled.diagnostics`.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+
+from hlslc.diagnostics import CompileError, Diagnostics
+from hlslc.ir.nodes import Module
+from hlslc.source import SourceFile
+
+# Profiles dxc accepts for the stages we support: vs_5_0, ps_5_1, cs_6_6, ...
+_STAGES = ("vs", "ps", "cs")
+_VERSIONS = ("5_0", "5_1") + tuple(f"6_{m}" for m in range(0, 9))
+
+
+def stage_of_profile(profile: str) -> str | None:
+    """'ps_5_0' -> 'ps'; None when the profile is not one we accept."""
+    stage, _, version = profile.partition("_")
+    if stage in _STAGES and version in _VERSIONS:
+        return stage
+    return None
+
+
+@dataclass
+class Options:
+    """What the command line (or an API caller) says about one compilation."""
+
+    defines: dict[str, str | None] = field(default_factory=dict)  # -D NAME[=VALUE]
+    undefines: list[str] = field(default_factory=list)  # -U NAME
+    include_dirs: list[str] = field(default_factory=list)  # -I DIR
+    allow_any_include: bool = False
+    entry: str | None = None  # -E
+    profile: str | None = None  # -T
+    default_major: str = "column"  # -Zpc (column) / -Zpr (row)
+
+    @property
+    def stage(self) -> str | None:
+        return stage_of_profile(self.profile) if self.profile else None
+
+
+@dataclass
+class Compiled:
+    module: Module
+    diagnostics: Diagnostics
+
+
+def read_source(path: str, diags: Diagnostics) -> SourceFile:
+    """Read a file as UTF-8 (BOM allowed); binary or undecodable input is an error."""
+    try:
+        with open(path, "rb") as fh:
+            data = fh.read()
+    except OSError as exc:
+        raise diags.fatal(f"cannot open '{path}': {exc.strerror or exc}", None) from None
+    return decode_source(path, data, diags)
+
+
+def decode_source(path: str, data: bytes, diags: Diagnostics) -> SourceFile:
+    if data.startswith(b"\xef\xbb\xbf"):
+        data = data[3:]
+    if b"\x00" in data:
+        line = data[: data.index(b"\x00")].count(b"\n") + 1
+        placeholder = SourceFile(path, "")
+        from hlslc.source import Span
+
+        raise diags.fatal("file looks binary (contains a NUL byte)", Span(placeholder, line, 1))
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        from hlslc.source import Span
+
+        raise diags.fatal(
+            f"file is not valid UTF-8 (byte 0x{data[exc.start]:02x})",
+            Span(SourceFile(path, ""), line, col),
+        ) from None
+    return SourceFile(path, text.replace("\r\n", "\n").replace("\r", "\n"))
+
+
+def compile_source(
+    text: str, path: str = "<string>", options: Options | None = None
+) -> Compiled:
+    return _compile(SourceFile(path, text), options or Options())
+
+
+def compile_file(path: str, options: Options | None = None) -> Compiled:
+    diags = Diagnostics()
+    source = read_source(path, diags)
+    return _compile(source, options or Options(), diags)
+
+
+def _compile(source: SourceFile, options: Options, diags: Diagnostics | None = None) -> Compiled:
+    from hlslc.front.lower import lower
+    from hlslc.front.parser import parse
+    from hlslc.preprocess import preprocess
+
+    diags = diags or Diagnostics()
+    include_dirs = list(options.include_dirs)
+    pre = preprocess(
+        source,
+        defines=options.defines,
+        undefines=options.undefines,
+        include_dirs=include_dirs,
+        allow_any_include=options.allow_any_include,
+        cwd=os.getcwd(),
+        diags=diags,
+    )
+    diags.check()
+    tu = parse(pre.text, pre.origin, diags)
+    diags.check()
+    module = lower(
+        tu, diags, entry=options.entry, stage=options.stage, default_major=options.default_major
+    )
+    diags.check()
+    return Compiled(module, diags)
+
+
+__all__ = ["CompileError", "Compiled", "Options", "compile_file", "compile_source"]

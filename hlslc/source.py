@@ -1,0 +1,111 @@
+"""Source files and spans.
+
+Every diagnostic and every IR node points back at the *original* HLSL text: the file the user
+wrote (or an included one), a 1-based line and column, and, when the text came out of a macro,
+the span of the macro invocation it was expanded from.  The preprocessor produces an
+`OriginMap` from offsets in its output to such spans; the parser asks that map for the span of
+every node, so nothing after the preprocessor ever sees preprocessed coordinates.
+"""
+
+from __future__ import annotations
+
+import bisect
+from dataclasses import dataclass, field
+
+
+@dataclass(eq=False, slots=True)
+class SourceFile:
+    """One file as read from disk (or given as a string); `path` is what diagnostics print."""
+
+    path: str
+    text: str
+    _line_starts: list[int] = field(default_factory=list, repr=False)
+
+    def line_starts(self) -> list[int]:
+        if not self._line_starts:
+            starts = [0]
+            for i, ch in enumerate(self.text):
+                if ch == "\n":
+                    starts.append(i + 1)
+            self._line_starts = starts
+        return self._line_starts
+
+    def line_text(self, line: int) -> str:
+        """The text of 1-based `line` without its newline ('' past the end)."""
+        starts = self.line_starts()
+        if line < 1 or line > len(starts):
+            return ""
+        start = starts[line - 1]
+        end = self.text.find("\n", start)
+        return self.text[start:] if end < 0 else self.text[start:end]
+
+    def location(self, offset: int) -> tuple[int, int]:
+        """1-based (line, column) of a character offset."""
+        starts = self.line_starts()
+        i = bisect.bisect_right(starts, offset) - 1
+        return i + 1, offset - starts[i] + 1
+
+
+@dataclass(frozen=True, slots=True)
+class Span:
+    """A range in an original source file: start line/column (1-based) and a length in columns.
+
+    `expanded_from` is the span of the macro invocation whose expansion produced this text.
+    """
+
+    file: SourceFile
+    line: int
+    col: int
+    length: int = 1
+    expanded_from: Span | None = None
+
+    @staticmethod
+    def at_offset(file: SourceFile, offset: int, length: int = 1) -> Span:
+        line, col = file.location(offset)
+        return Span(file, line, col, max(1, length))
+
+    def __repr__(self) -> str:
+        return f"{self.file.path}:{self.line}:{self.col}"
+
+
+@dataclass(frozen=True, slots=True)
+class _Segment:
+    out_start: int  # first offset in the preprocessed text
+    file: SourceFile
+    src_start: int  # offset in `file` of the first character, or -1 for macro text
+    span: Span | None  # for macro text: the invocation span every offset maps to
+
+
+class OriginMap:
+    """Maps offsets in preprocessed text back to spans in the original files.
+
+    The preprocessor appends segments in output order: a run of characters copied verbatim from
+    a file (each offset maps to its own column) or a run produced by a macro expansion (every
+    offset maps to the invocation, since the replacement text has no place of its own).
+    """
+
+    def __init__(self) -> None:
+        self._starts: list[int] = []
+        self._segments: list[_Segment] = []
+
+    def add_copied(self, out_start: int, file: SourceFile, src_start: int) -> None:
+        self._add(_Segment(out_start, file, src_start, None))
+
+    def add_expanded(self, out_start: int, span: Span) -> None:
+        self._add(_Segment(out_start, span.file, -1, span))
+
+    def _add(self, seg: _Segment) -> None:
+        if self._starts and self._starts[-1] == seg.out_start:
+            self._starts.pop()
+            self._segments.pop()
+        self._starts.append(seg.out_start)
+        self._segments.append(seg)
+
+    def span(self, out_offset: int, length: int = 1) -> Span:
+        if not self._segments:
+            raise LookupError("empty origin map")
+        i = max(0, bisect.bisect_right(self._starts, out_offset) - 1)
+        seg = self._segments[i]
+        if seg.span is not None:
+            return seg.span
+        return Span.at_offset(seg.file, seg.src_start + (out_offset - seg.out_start), length)

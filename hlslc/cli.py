@@ -31,7 +31,6 @@ COMMANDS = {
     "compile": "hlslc.cli:cmd_compile",
     "layout": "hlslc.layout_cli:cmd_layout",
     "eval": "hlslc.run.evaluate:cmd_eval",
-    "conform": "conformance.runner:cmd_conform",
     "bench": "hlslc.bench:cmd_bench",
 }
 
@@ -95,11 +94,6 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--time", action="store_true", help="print the best evaluation time")
     ev.add_argument("--repeat", type=int, default=1, metavar="K")
     ev.add_argument("--force", action="store_true", help="overwrite an existing output file")
-
-    cf = sub.add_parser("conform", help="run the conformance suite")
-    cf.add_argument("cases", nargs="*", help="case files or folders (default: the built-in suite)")
-    cf.add_argument("--backend", action="append", choices=("numpy", "gl"))
-    cf.add_argument("--report", metavar="FILE", help="write a Markdown report")
 
     b = sub.add_parser("bench", help="run the benchmarks and write docs/performance.md")
     b.add_argument("which", nargs="*", help="benchmark names (default: all)")

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from enum import Enum
-from functools import lru_cache
+from functools import cache, lru_cache
 
 
 class ScalarKind(Enum):
@@ -150,18 +150,18 @@ class Struct(Type):
 VOID = Void()
 
 
-@lru_cache(maxsize=None)
+@cache
 def scalar(kind: ScalarKind) -> Scalar:
     return Scalar(kind)
 
 
-@lru_cache(maxsize=None)
+@cache
 def vector(kind: ScalarKind, size: int) -> Vector:
     assert 1 <= size <= 4, size
     return Vector(scalar(kind), size)
 
 
-@lru_cache(maxsize=None)
+@cache
 def matrix(kind: ScalarKind, rows: int, cols: int) -> Matrix:
     assert 1 <= rows <= 4 and 1 <= cols <= 4, (rows, cols)
     return Matrix(scalar(kind), rows, cols)
@@ -256,7 +256,7 @@ _SCALAR_NAMES = {
 }
 
 
-@lru_cache(maxsize=None)
+@cache
 def builtin_type(name: str) -> Type | None:
     """The type a built-in type name denotes, or None ('float4x3', 'uint2', 'half')."""
     if name in _SCALAR_NAMES:

@@ -10,7 +10,10 @@ every node, so nothing after the preprocessor ever sees preprocessed coordinates
 from __future__ import annotations
 
 import bisect
+import re
 from dataclasses import dataclass, field
+
+_NEWLINE = re.compile("\n")
 
 
 @dataclass(eq=False, slots=True)
@@ -23,11 +26,7 @@ class SourceFile:
 
     def line_starts(self) -> list[int]:
         if not self._line_starts:
-            starts = [0]
-            for i, ch in enumerate(self.text):
-                if ch == "\n":
-                    starts.append(i + 1)
-            self._line_starts = starts
+            self._line_starts = [0] + [m.end() for m in _NEWLINE.finditer(self.text)]
         return self._line_starts
 
     def line_text(self, line: int) -> str:

@@ -50,7 +50,7 @@ _ROWS = [
     _row("asin", "Tf", "T", "arc sine; NaN outside [-1, 1]", "asin({0})"),
     _row("atan", "Tf", "T", "arc tangent, in [-pi/2, pi/2]", "atan({0})"),
     _row("atan2", "Tf Tf", "T", "atan2(y, x): angle of (x, y), in [-pi, pi]",
-         "hlsl_atan2({0}, {1})"),
+         "atan({0}, {1})"),
     _row("ceil", "Tf", "T", "round toward +inf", "ceil({0})"),
     _row("clamp", "T T T", "T", "min(max(x, lo), hi) with D3D min/max NaN rules",
          "hlsl_clamp({0}, {1}, {2})"),

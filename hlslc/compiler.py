@@ -8,10 +8,10 @@ raise `CompileError` (carrying every diagnostic); warnings come back in `Compile
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
 
 from hlslc.diagnostics import CompileError, Diagnostics
 from hlslc.ir.nodes import Module
+from hlslc.record import Record, field
 from hlslc.source import SourceFile
 
 # Profiles dxc accepts for the stages we support: vs_5_0, ps_5_1, cs_6_6, ...
@@ -27,8 +27,7 @@ def stage_of_profile(profile: str) -> str | None:
     return None
 
 
-@dataclass
-class Options:
+class Options(Record, frozen=False):
     """What the command line (or an API caller) says about one compilation."""
 
     defines: dict[str, str | None] = field(default_factory=dict)  # -D NAME[=VALUE]
@@ -44,8 +43,7 @@ class Options:
         return stage_of_profile(self.profile) if self.profile else None
 
 
-@dataclass
-class Compiled:
+class Compiled(Record, frozen=False):
     module: Module
     diagnostics: Diagnostics
 

@@ -14,9 +14,8 @@ at its end (or at once, when it cannot go on), carrying everything reported so f
 from __future__ import annotations
 
 import sys
-from dataclasses import dataclass, field
-from typing import TextIO
 
+from hlslc.record import Record, field
 from hlslc.source import Span
 
 ERROR = "error"
@@ -24,16 +23,14 @@ WARNING = "warning"
 NOTE = "note"
 
 
-@dataclass(frozen=True, slots=True)
-class Label:
+class Label(Record):
     """A secondary place that explains the primary one ('previous definition is here')."""
 
     span: Span
     message: str
 
 
-@dataclass(frozen=True, slots=True)
-class Diagnostic:
+class Diagnostic(Record):
     """A message about the user's input, anchored at a span of the original source."""
 
     severity: str
@@ -76,8 +73,7 @@ class CompileError(Exception):
         self.diagnostics = diagnostics
 
 
-@dataclass
-class Diagnostics:
+class Diagnostics(Record, frozen=False):
     """The sink every stage reports into; `check()` raises if any error was reported."""
 
     items: list[Diagnostic] = field(default_factory=list)
@@ -116,6 +112,6 @@ class Diagnostics:
     def render(self) -> str:
         return "\n".join(d.render() for d in self.items)
 
-    def print(self, stream: TextIO | None = None) -> None:
+    def print(self, stream=None) -> None:
         for d in self.items:
             print(d.render(), file=stream or sys.stderr)

@@ -34,9 +34,9 @@ from __future__ import annotations
 import bisect
 import os
 import re
-from dataclasses import dataclass
 
 from hlslc.diagnostics import CompileError, Diagnostics
+from hlslc.record import Record
 from hlslc.source import OriginMap, SourceFile, Span
 
 # Limits.  Each is far above what a real shader needs and low enough that hitting it takes a
@@ -50,8 +50,7 @@ MAX_INCLUDE_BYTES = 16 * 1024 * 1024
 MAX_EXPR_NESTING = 64
 
 
-@dataclass
-class Preprocessed:
+class Preprocessed(Record, frozen=False):
     text: str
     origin: OriginMap
     includes: list[str]  # display paths of the files read by #include, in order, once each
@@ -118,6 +117,8 @@ def _lex(text: str, start: int, end: int) -> list[_Tok]:
 
 class _PresumedFile(SourceFile):
     """The file as `#line` renames and renumbers it; the caret still shows the physical line."""
+
+    __slots__ = ("_base", "_delta")
 
     def __init__(self, base: SourceFile, path: str, delta: int) -> None:
         super().__init__(path, base.text)
@@ -281,8 +282,7 @@ def _stringize(arg: list[_Tok]) -> str:
     return '"' + "".join(parts).strip() + '"'
 
 
-@dataclass(slots=True)
-class _Macro:
+class _Macro(Record, frozen=False):
     name: str
     params: tuple[str, ...] | None  # None: object-like
     variadic: bool
@@ -296,8 +296,7 @@ class _Macro:
                 and [t.text for t in self.body] == [t.text for t in other.body])
 
 
-@dataclass(slots=True)
-class _Cond:
+class _Cond(Record, frozen=False):
     kind: str  # 'if', 'ifdef', 'ifndef' -- for the "unterminated" message
     span: Span
     parent_active: bool

@@ -11,13 +11,13 @@ from __future__ import annotations
 
 import bisect
 import re
-from dataclasses import dataclass, field
+
+from hlslc.record import Record, field
 
 _NEWLINE = re.compile("\n")
 
 
-@dataclass(eq=False, slots=True)
-class SourceFile:
+class SourceFile(Record, eq=False, frozen=False):
     """One file as read from disk (or given as a string); `path` is what diagnostics print."""
 
     path: str
@@ -45,8 +45,7 @@ class SourceFile:
         return i + 1, offset - starts[i] + 1
 
 
-@dataclass(frozen=True, slots=True)
-class Span:
+class Span(Record):
     """A range in an original source file: start line/column (1-based) and a length in columns.
 
     `expanded_from` is the span of the macro invocation whose expansion produced this text.
@@ -67,8 +66,7 @@ class Span:
         return f"{self.file.path}:{self.line}:{self.col}"
 
 
-@dataclass(frozen=True, slots=True)
-class _Segment:
+class _Segment(Record):
     out_start: int  # first offset in the preprocessed text
     file: SourceFile
     src_start: int  # offset in `file` of the first character, or -1 for macro text

@@ -1,15 +1,14 @@
 """The AST: what the parser builds, one class per grammar construct, before any checking.
 
-Nodes are frozen dataclasses; every node has `span` (original-source position, excluded from
-equality so round-trip tests compare structure).  Names are plain strings; nothing is resolved
-here: `Call('float4', ...)` may be a constructor or a function, `TypeRef('Light')` may name no
-type at all -- the lowerer decides and reports.
+Nodes are frozen records (`hlslc.record`); every node has `span` (original-source position,
+excluded from equality so round-trip tests compare structure).  Names are plain strings;
+nothing is resolved here: `Call('float4', ...)` may be a constructor or a function,
+`TypeRef('Light')` may name no type at all -- the lowerer decides and reports.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
+from hlslc.record import Record, field
 from hlslc.source import Span
 
 
@@ -17,7 +16,7 @@ def _span() -> Span | None:
     return field(default=None, compare=False, repr=False)  # type: ignore[return-value]
 
 
-class Node:
+class Node(Record):
     __slots__ = ()
     span: Span | None
 
@@ -25,7 +24,6 @@ class Node:
 # --- types and declarations ------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
 class TypeRef(Node):
     """A written type: 'float3', 'Light', or a template 'vector'/'matrix' with `args`
     (TypeRef and int literals: `matrix<float, 4, 4>`)."""
@@ -35,7 +33,6 @@ class TypeRef(Node):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Attribute(Node):
     """`[name(args)]`; args are literal values or identifier strings."""
 
@@ -44,7 +41,6 @@ class Attribute(Node):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class InitList(Node):
     """`{ a, b, { c, d } }` initializer; items are expressions or nested InitLists."""
 
@@ -52,7 +48,6 @@ class InitList(Node):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Declarator(Node):
     """One name of a declaration: `name[dims] : semantic = init`.
 
@@ -69,7 +64,6 @@ class Declarator(Node):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class VarDecl(Node):
     """`modifiers type a, b[3] = ...;` at global, struct, cbuffer or statement level.
     Modifiers keep source spelling: static const uniform extern volatile row_major
@@ -81,14 +75,12 @@ class VarDecl(Node):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class StructDecl(Node):
     name: str
     fields: tuple[VarDecl, ...]
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class CBufferDecl(Node):
     """`cbuffer name : register(b0) { ... };` (also `tbuffer`, kept in `kind`)."""
 
@@ -99,7 +91,6 @@ class CBufferDecl(Node):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class ResourceDecl(Node):
     """A texture, sampler or buffer object (`Texture2D gDiffuseMap : register(t0);`,
     `ConstantBuffer<T> name`); parsed so the lowerer can say it is not supported yet."""
@@ -110,7 +101,6 @@ class ResourceDecl(Node):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Param(Node):
     """A function parameter: modifiers (in out inout uniform const, interpolation), type, name,
     array dims, semantic and default value."""
@@ -124,7 +114,6 @@ class Param(Node):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class FunctionDecl(Node):
     """A function definition (`body` a Block) or prototype (`body` None)."""
 
@@ -138,7 +127,6 @@ class FunctionDecl(Node):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Typedef(Node):
     type: TypeRef
     name: str
@@ -146,7 +134,6 @@ class Typedef(Node):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Pragma(Node):
     """A `#pragma` the preprocessor kept for the compiler (only `pack_matrix` today):
     `name` 'pack_matrix', `args` ('row_major',)."""
@@ -156,7 +143,6 @@ class Pragma(Node):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class TranslationUnit(Node):
     decls: tuple[Node, ...]
     span: Span | None = _span()
@@ -169,30 +155,25 @@ class Stmt(Node):
     __slots__ = ()
 
 
-@dataclass(frozen=True, slots=True)
 class Block(Stmt):
     stmts: tuple[Stmt, ...]
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class DeclStmt(Stmt):
     decl: VarDecl
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class ExprStmt(Stmt):
     expr: Expr
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class EmptyStmt(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class If(Stmt):
     cond: Expr
     then: Stmt
@@ -201,7 +182,6 @@ class If(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class For(Stmt):
     """`for (init; cond; step) body`; init is a DeclStmt, ExprStmt or None."""
 
@@ -213,7 +193,6 @@ class For(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class While(Stmt):
     cond: Expr
     body: Stmt
@@ -221,7 +200,6 @@ class While(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class DoWhile(Stmt):
     body: Stmt
     cond: Expr
@@ -229,23 +207,19 @@ class DoWhile(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Break(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Continue(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Return(Stmt):
     value: Expr | None
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Discard(Stmt):
     span: Span | None = _span()
 
@@ -257,13 +231,11 @@ class Expr(Node):
     __slots__ = ()
 
 
-@dataclass(frozen=True, slots=True)
 class Name(Expr):
     name: str
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class IntLit(Expr):
     """Decimal, hex or octal integer; `suffix` is '', 'u', 'l', 'ul' (lower-cased)."""
 
@@ -273,7 +245,6 @@ class IntLit(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class FloatLit(Expr):
     """A floating literal; `suffix` '' (float), 'f', 'h' (half) or 'l' (double)."""
 
@@ -283,13 +254,11 @@ class FloatLit(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class BoolLit(Expr):
     value: bool
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Unary(Expr):
     """Prefix operators: '-', '+', '!', '~', '++', '--'."""
 
@@ -298,7 +267,6 @@ class Unary(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Postfix(Expr):
     """`x++` / `x--`."""
 
@@ -307,7 +275,6 @@ class Postfix(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Binary(Expr):
     """'*' '/' '%' '+' '-' '<<' '>>' '<' '>' '<=' '>=' '==' '!=' '&' '^' '|' '&&' '||'."""
 
@@ -317,7 +284,6 @@ class Binary(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Assign(Expr):
     """'=' '+=' '-=' '*=' '/=' '%=' '<<=' '>>=' '&=' '^=' '|='."""
 
@@ -327,7 +293,6 @@ class Assign(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Conditional(Expr):
     cond: Expr
     true: Expr
@@ -335,13 +300,11 @@ class Conditional(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Comma(Expr):
     exprs: tuple[Expr, ...]
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Cast(Expr):
     """`(type)operand`, including `(float3x3)M`, `(VertexOut)0` and `(float[2])x`."""
 
@@ -351,7 +314,6 @@ class Cast(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Call(Expr):
     """`callee(args)`: a function, an intrinsic, or a constructor (`float4(v, 1)`,
     `vector<float, 3>(...)` with `callee` a TypeRef)."""
@@ -361,7 +323,6 @@ class Call(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class MethodCall(Expr):
     """`obj.Method(args)` (e.g. `gTex.Sample(s, uv)`): parsed for a clear 'not supported'."""
 
@@ -371,7 +332,6 @@ class MethodCall(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Member(Expr):
     """`base.name`: a struct field, a swizzle (`.xyz`, `.rgba`) or a matrix element/swizzle
     (`._m01`, `._11_22`); the lowerer tells which."""
@@ -381,7 +341,6 @@ class Member(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Index(Expr):
     base: Expr
     index: Expr

@@ -761,10 +761,7 @@ class _Lowerer(ExprLowering):
 class _Unsized(Type):
     """An array type whose first dimension `[]` waits for its initializer list."""
 
-    __slots__ = ("element",)
-
-    def __init__(self, element: Type) -> None:
-        self.element = element
+    element: Type
 
     @property
     def hlsl(self) -> str:

@@ -753,17 +753,20 @@ def _syntax_error(state: _State, exc: UnexpectedInput) -> CompileError:
             return diags.fatal(f"'{word}' statements are not supported", tok_span)
         return diags.fatal(f"unexpected keyword '{word}'", tok_span)
 
-    if at_eof and state.brackets and state.brackets[-1].type != "LBRACE":
+    # An initializer list's '{' (after '=' or ',') closes like a parenthesis, unlike a block.
+    in_init = (bool(state.brackets) and state.brackets[-1].type == "LBRACE"
+               and state.bracket_after[-1] in ("ASSIGN", "COMMA"))
+    if at_eof and state.brackets and (state.brackets[-1].type != "LBRACE" or in_init):
         closer = _OPENERS[state.brackets[-1].type]
         return diags.fatal(f"unexpected end of file: expected '{closer}'",
                            _span_at(state, len(state.text)))
 
-    # Inside `( ... ` or `[ ... `: the closer is what is missing (`f(1 2)`, `(float3 0`), except
-    # in a for header, where a missing ';' is likelier.
-    if state.brackets and state.brackets[-1].type in ("LPAR", "LSQB"):
+    # Inside `( ... `, `[ ... ` or `= { ...`: the closer is what is missing (`f(1 2)`,
+    # `(float3 0`), except in a for header, where a missing ';' is likelier.
+    if state.brackets and (state.brackets[-1].type in ("LPAR", "LSQB") or in_init):
         opener = state.brackets[-1]
         closer = _OPENERS[opener.type]
-        closer_term = "RPAR" if closer == ")" else "RSQB"
+        closer_term = {")": "RPAR", "]": "RSQB", "}": "RBRACE"}[closer]
         in_for = state.bracket_after[-1] == "FOR" and "SEMI" in expected
         if closer_term in expected and not in_for:
             return diags.fatal(

@@ -7,23 +7,20 @@ outwards, declarations go into the innermost scope and report a redefinition the
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 from hlslc.front import ast
 from hlslc.ir import nodes as ir
 from hlslc.ir.types import Type
+from hlslc.record import Record, field
 from hlslc.source import Span
 
 
-@dataclass(slots=True)
-class VarSym:
+class VarSym(Record, frozen=False):
     var: ir.Var
     span: Span | None
     const_value: object = None  # a folded initializer for `const` scalars (array sizes)
 
 
-@dataclass(slots=True)
-class TypeSym:
+class TypeSym(Record, frozen=False):
     """A struct or typedef name."""
 
     type: Type
@@ -31,16 +28,14 @@ class TypeSym:
     has_resource: bool = False  # a struct with a texture/sampler field: unusable for now
 
 
-@dataclass(slots=True)
-class ResourceSym:
+class ResourceSym(Record, frozen=False):
     """A texture, sampler or buffer object: declared, but any use is 'not supported yet'."""
 
     kind: str
     span: Span | None
 
 
-@dataclass(slots=True)
-class FuncInfo:
+class FuncInfo(Record, frozen=False):
     """One user function overload: its signature and, once seen, its definition."""
 
     sig: ir.Signature
@@ -51,8 +46,7 @@ class FuncInfo:
     calls: list[tuple[ir.Signature, Span | None]] = field(default_factory=list)
 
 
-@dataclass(slots=True)
-class FuncSym:
+class FuncSym(Record, frozen=False):
     """All overloads of a function name, in declaration order."""
 
     overloads: list[FuncInfo]

@@ -25,11 +25,10 @@ the GLSL built-in differs from HLSL (NaN rules, argument order, rounding, trunca
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from hlslc.record import Record
 
 
-@dataclass(frozen=True, slots=True)
-class IntrinsicDef:
+class IntrinsicDef(Record):
     name: str
     params: tuple[str, ...]  # type patterns, see the module docstring
     result: str  # result pattern

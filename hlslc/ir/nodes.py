@@ -15,16 +15,17 @@ Invariants every pass and backend may rely on (the lowerer establishes them, pas
 * Loops are `Loop` nodes: `cond_prelude` statements compute what `cond` reads (they hold
   hoisted calls and increments), `step` runs after the body and on `continue`.
 * Every node carries the span of the HLSL that produced it (`span`), excluded from equality.
+* Nodes are frozen records (`hlslc.record`: cheap to define, value equality).
 * `Var` and `Signature` have identity (two locals may share a name in different scopes); every
   other node is a value.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from enum import Enum
 
 from hlslc.ir.types import Struct, Type
+from hlslc.record import Record, field
 from hlslc.source import Span
 
 
@@ -39,8 +40,7 @@ class VarKind(Enum):
     UNIFORM = "uniform"  # a cbuffer member, or a non-static global (the $Globals cbuffer)
 
 
-@dataclass(frozen=True, slots=True, eq=False)
-class Var:
+class Var(Record, eq=False):
     """A variable: local, parameter, static global or uniform (cbuffer member)."""
 
     name: str
@@ -60,7 +60,7 @@ class Var:
 # --- expressions -----------------------------------------------------------------------------
 
 
-class Expr:
+class Expr(Record):
     """Base of expressions; every subclass has `type` and `span`."""
 
     __slots__ = ()
@@ -68,7 +68,6 @@ class Expr:
     span: Span | None
 
 
-@dataclass(frozen=True, slots=True)
 class Literal(Expr):
     """A scalar constant; `value` is bool, int or float (inf/nan allowed) matching `type`."""
 
@@ -77,7 +76,6 @@ class Literal(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Load(Expr):
     """The value of a variable."""
 
@@ -89,7 +87,6 @@ class Load(Expr):
         return self.var.type
 
 
-@dataclass(frozen=True, slots=True)
 class Member(Expr):
     """`base.name` of a struct value."""
 
@@ -99,7 +96,6 @@ class Member(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Index(Expr):
     """`base[index]`: array element, vector component or matrix row (a vector of `cols`)."""
 
@@ -109,7 +105,6 @@ class Index(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Swizzle(Expr):
     """`base.xzy`: components of a vector (or a scalar's `.xxx`) by index; result is a vector
     unless one component is taken, then a scalar."""
@@ -120,7 +115,6 @@ class Swizzle(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Unary(Expr):
     """`-x`, `!x` (bool operand) or `~x` (integer operand), component-wise."""
 
@@ -130,7 +124,6 @@ class Unary(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Binary(Expr):
     """Component-wise `lhs op rhs`: + - * / % & | ^ << >> < <= > >= == != && ||.
 
@@ -145,7 +138,6 @@ class Binary(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Select(Expr):
     """`cond ? a : b`, component-wise when `cond` is a vector."""
 
@@ -156,7 +148,6 @@ class Select(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Convert(Expr):
     """Component type conversion of the same shape (float3 -> int3, int -> bool, ...)."""
 
@@ -165,7 +156,6 @@ class Convert(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Splat(Expr):
     """A scalar repeated to a vector or matrix of the same component type."""
 
@@ -174,7 +164,6 @@ class Splat(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Truncate(Expr):
     """Leading components of a vector (or its first as a scalar), or the upper-left block of a
     matrix; same component type."""
@@ -184,7 +173,6 @@ class Truncate(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Construct(Expr):
     """A value built from parts.
 
@@ -198,7 +186,6 @@ class Construct(Expr):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Intrinsic(Expr):
     """A call of a built-in function from `hlslc.ir.intrinsics.INTRINSICS`; `args` are already
     converted to the overload's parameter types."""
@@ -212,13 +199,12 @@ class Intrinsic(Expr):
 # --- statements ------------------------------------------------------------------------------
 
 
-class Stmt:
+class Stmt(Record):
     """Base of statements."""
 
     __slots__ = ()
 
 
-@dataclass(frozen=True, slots=True)
 class Block(Stmt):
     """A sequence of statements; a scope for the locals it declares."""
 
@@ -226,7 +212,6 @@ class Block(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Declare(Stmt):
     """A local variable comes into scope, initialised by `init` (None: zero in the IR's
     semantics; HLSL leaves it undefined, and both backends choose zero)."""
@@ -236,7 +221,6 @@ class Declare(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Assign(Stmt):
     """`target = value`; `target` is an l-value expression of `value`'s type."""
 
@@ -245,7 +229,6 @@ class Assign(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Call(Stmt):
     """A call of a user function.  `args` follow the callee's parameters: values for `in`,
     l-values for `out`/`inout` (copied in for inout, copied out after the call, as HLSL and
@@ -257,7 +240,6 @@ class Call(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class If(Stmt):
     cond: Expr  # bool scalar
     then: Block
@@ -266,7 +248,6 @@ class If(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Loop(Stmt):
     """`for`/`while` (`test_first`) or `do/while` (not `test_first`).
 
@@ -284,23 +265,19 @@ class Loop(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Break(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Continue(Stmt):
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Return(Stmt):
     value: Expr | None  # of the function's return type, or None for void
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
 class Discard(Stmt):
     span: Span | None = _span()
 
@@ -308,8 +285,7 @@ class Discard(Stmt):
 # --- functions and the module -----------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
-class Attribute:
+class Attribute(Record):
     """`[name(args)]` before a function or statement: unroll, loop, numthreads, branch..."""
 
     name: str
@@ -322,15 +298,13 @@ class ParamDir(Enum):
     INOUT = "inout"
 
 
-@dataclass(frozen=True, slots=True)
-class Param:
+class Param(Record):
     var: Var  # kind PARAM
     direction: ParamDir = ParamDir.IN
     semantic: str | None = None
 
 
-@dataclass(frozen=True, slots=True, eq=False)
-class Signature:
+class Signature(Record, eq=False):
     """A user function's name and interface; `Call` refers to it, `Function` gives its body.
     `overload` numbers functions sharing a name (0 for the first), so backends that cannot
     overload have a stable way to tell them apart."""
@@ -348,22 +322,19 @@ class Signature:
         return f"Signature({self.return_type} {self.name}({ps}))"
 
 
-@dataclass(frozen=True, slots=True)
-class Function:
+class Function(Record):
     sig: Signature
     body: Block
 
 
-@dataclass(frozen=True, slots=True)
-class Global:
+class Global(Record):
     """A static global with its initializer (None: zero-filled)."""
 
     var: Var
     init: Expr | None
 
 
-@dataclass(frozen=True, slots=True)
-class CBuffer:
+class CBuffer(Record):
     """`cbuffer name : register(bN) { members }`; members are UNIFORM vars in source order.
     Non-static globals outside any cbuffer form the implicit `$Globals` cbuffer."""
 
@@ -373,8 +344,7 @@ class CBuffer:
     span: Span | None = _span()
 
 
-@dataclass(frozen=True, slots=True)
-class Module:
+class Module(Record):
     """A whole checked translation unit.
 
     `functions` are ordered callees first (the call graph is acyclic: recursion is rejected),

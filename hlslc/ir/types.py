@@ -11,9 +11,10 @@ ignores it and only memory layout reads it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from enum import Enum
 from functools import cache, lru_cache
+
+from hlslc.record import Record
 
 
 class ScalarKind(Enum):
@@ -41,7 +42,7 @@ class ScalarKind(Enum):
 _RANK = {k: i for i, k in enumerate(ScalarKind)}
 
 
-class Type:
+class Type(Record):
     """Base of all IR types."""
 
     __slots__ = ()
@@ -54,7 +55,6 @@ class Type:
         return self.hlsl
 
 
-@dataclass(frozen=True, slots=True)
 class Void(Type):
     """The return type of functions that return nothing."""
 
@@ -63,7 +63,6 @@ class Void(Type):
         return "void"
 
 
-@dataclass(frozen=True, slots=True)
 class Scalar(Type):
     """bool, int, uint, half, float or double."""
 
@@ -74,7 +73,6 @@ class Scalar(Type):
         return self.kind.value
 
 
-@dataclass(frozen=True, slots=True)
 class Vector(Type):
     """`scalarN` with 1 <= N <= 4."""
 
@@ -86,7 +84,6 @@ class Vector(Type):
         return f"{self.scalar.hlsl}{self.size}"
 
 
-@dataclass(frozen=True, slots=True)
 class Matrix(Type):
     """`scalarRxC`: R rows, C columns, 1 <= R, C <= 4; component order is row by row."""
 
@@ -103,7 +100,6 @@ class Matrix(Type):
         return vector(self.scalar.kind, self.cols)
 
 
-@dataclass(frozen=True, slots=True)
 class Array(Type):
     """A fixed-size array; `float a[2][3]` is Array(Array(float, 3), 2)."""
 
@@ -119,8 +115,7 @@ class Array(Type):
         return base.hlsl + "".join(f"[{n}]" for n in dims)
 
 
-@dataclass(frozen=True, slots=True)
-class Field:
+class Field(Record):
     """A struct member.  `major` is 'row' or 'column' for matrix-valued fields, else None."""
 
     name: str
@@ -129,7 +124,6 @@ class Field:
     major: str | None = None
 
 
-@dataclass(frozen=True, slots=True)
 class Struct(Type):
     """A named struct; two structs are the same type when name and fields agree."""
 

@@ -65,7 +65,7 @@ def callees_first(functions, roots=None) -> list[ir.Function]:
 
 def reachable(module: ir.Module, roots=None) -> ir.Module:
     """`module` with only the functions reachable from `roots` (default: its entry)."""
-    from dataclasses import replace
+    from hlslc.record import replace
 
     if roots is None:
         if module.entry is None:

@@ -1,0 +1,1 @@
+"""Backends: IR -> target text (GLSL in `glsl`, NumPy in `numpy`)."""

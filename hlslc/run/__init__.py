@@ -1,0 +1,1 @@
+"""Runtimes: execute emitted code (`gl` on an OpenGL driver, `np` with NumPy)."""

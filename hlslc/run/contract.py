@@ -1,0 +1,152 @@
+"""The evaluation contract both backends share: flat NPZ keys for a function's inputs/outputs.
+
+Stage: runtime (shared by `hlslc.run.np` and `hlslc.run.gl`).  A function's parameters become
+flat leaves:
+
+* a numeric parameter `p` (scalar, vector, matrix, or an array of them) is the key 'p' with an
+  array of shape (N,) + its canonical shape: (n,) for vectors, (rows, cols) for matrices in
+  HLSL math order (M[r][c]), array lengths first ('p' of `float3 p[4]` is (N, 4, 3));
+* a struct parameter is flattened by field: 'p.field', nested 'p.a.b';
+* an array of structs is 'p[0].field', 'p[1].field', ...
+
+Inputs are the `in` and `inout` parameters; outputs are 'return' (flattened the same way, so
+a struct result gives 'return.field') plus every `out`/`inout` parameter.  The lane count N
+is the common leading length of the inputs; a function without inputs runs one lane.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+
+from hlslc.ir import nodes as ir
+from hlslc.ir.types import Array, Scalar, ScalarKind, Struct, Type, scalar_of
+from hlslc.values import canonical_shape
+
+Leaf = tuple[str, Type]
+
+
+def leaves(prefix: str, t: Type) -> list[Leaf]:
+    """The flat keys of a value of type `t` named `prefix`, in field/element order."""
+    base = t
+    while isinstance(base, Array):
+        base = base.element
+    if isinstance(t, Struct):
+        out: list[Leaf] = []
+        for f in t.fields:
+            out += leaves(f"{prefix}.{f.name}", f.type)
+        return out
+    if isinstance(t, Array) and isinstance(base, Struct):
+        out = []
+        for i in range(t.length):
+            out += leaves(f"{prefix}[{i}]", t.element)
+        return out
+    return [(prefix, t)]
+
+
+def input_leaves(sig: ir.Signature) -> list[Leaf]:
+    out: list[Leaf] = []
+    for p in sig.params:
+        if p.direction is not ir.ParamDir.OUT:
+            out += leaves(p.var.name, p.var.type)
+    return out
+
+
+def output_leaves(sig: ir.Signature) -> list[Leaf]:
+    out: list[Leaf] = []
+    if sig.return_type.hlsl != "void":
+        out += leaves("return", sig.return_type)
+    for p in sig.params:
+        if p.direction is not ir.ParamDir.IN:
+            out += leaves(p.var.name, p.var.type)
+    return out
+
+
+def leaf_shape(t: Type) -> tuple[int, ...]:
+    """The per-lane shape of a leaf (the array has shape (N,) + this)."""
+    return canonical_shape(t)
+
+
+def leaf_kind(t: Type) -> ScalarKind:
+    base = t
+    while isinstance(base, Array):
+        base = base.element
+    return scalar_of(base).kind
+
+
+def _shape_text(shape: tuple[int, ...]) -> str:
+    if len(shape) == 1:
+        return f"({shape[0]},)"
+    return "(" + ", ".join(str(s) for s in shape) + ")"
+
+
+def lane_count(inputs: Mapping[str, np.ndarray], sig: ir.Signature) -> int:
+    """N: the leading length shared by every input leaf (1 when the function has none)."""
+    n = None
+    for key, _t in input_leaves(sig):
+        if key not in inputs:
+            continue
+        shape = np.shape(inputs[key])
+        if not shape:
+            raise ValueError(f"input '{key}' has no lane axis (expected shape (N, ...))")
+        if n is None:
+            n = shape[0]
+        elif shape[0] != n:
+            raise ValueError(f"input '{key}' has {shape[0]} lanes, but other inputs have {n}")
+    return 1 if n is None else int(n)
+
+
+def check_inputs(sig: ir.Signature, inputs: Mapping[str, object]) -> dict[str, np.ndarray]:
+    """The inputs as arrays, checked: every leaf present, nothing extra, each (N,) + shape,
+    of a numeric kind that converts without surprise.  Errors are ValueErrors naming the key
+    and the expected shape."""
+    if not isinstance(inputs, Mapping):
+        raise ValueError(f"inputs must be a mapping of names to arrays, not "
+                         f"{type(inputs).__name__}")
+    wanted = input_leaves(sig)
+    names = {k for k, _ in wanted}
+    extra = sorted(str(k) for k in inputs if k not in names)
+    if extra:
+        known = ", ".join(k for k, _ in wanted) or "none"
+        raise ValueError(f"unknown input '{extra[0]}' for function '{sig.name}' "
+                         f"(expected: {known})")
+    arrays: dict[str, np.ndarray] = {}
+    for key, t in wanted:
+        if key not in inputs:
+            raise ValueError(f"missing input '{key}' ({t.hlsl}, shape "
+                             f"{_shape_text(('N',) + leaf_shape(t))})")
+        try:
+            a = np.asarray(inputs[key])
+        except Exception as exc:  # noqa: BLE001 -- any unconvertible object
+            raise ValueError(f"input '{key}' is not an array: {exc}") from None
+        kind = leaf_kind(t)
+        if a.dtype.kind not in "biuf" or (a.dtype.kind == "f" and not kind.is_float
+                                          and kind is not ScalarKind.BOOL):
+            if not (a.dtype.kind == "f" and _integral(a)):
+                raise ValueError(f"input '{key}' has dtype {a.dtype}, which does not convert "
+                                 f"to {t.hlsl}")
+        arrays[key] = a
+    n = lane_count(arrays, sig)
+    for key, t in wanted:
+        want = (n,) + leaf_shape(t)
+        if arrays[key].shape != want:
+            raise ValueError(f"input '{key}' ({t.hlsl}) has shape "
+                             f"{_shape_text(arrays[key].shape)}, expected {_shape_text(want)}")
+    return arrays
+
+
+def _integral(a: np.ndarray) -> bool:
+    with np.errstate(invalid="ignore"):
+        return bool(np.all(np.isfinite(a)) and np.all(a == np.trunc(a)))
+
+
+def format_timing(lanes: int, seconds: float) -> str:
+    """The `--time` line both backends print on stderr."""
+    ms = seconds * 1e3
+    ns = seconds * 1e9 / max(lanes, 1)
+    return f"eval: {lanes} lanes in {ms:.3f} ms ({ns:.1f} ns/lane)"
+
+
+def is_scalar_leaf(t: Type) -> bool:
+    return isinstance(t, Scalar)

@@ -1,0 +1,7 @@
+// ARGS: -E main -T ps_5_0
+float4 main() : SV_Target
+{
+    float x = 1.0f;
+    break;
+    return x;
+}

@@ -1,0 +1,5 @@
+// ARGS: -E main -T ps_5_0
+float4 main(float a : TEXCOORD) : SV_Target
+{
+    return a[0];
+}

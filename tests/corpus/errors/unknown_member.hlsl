@@ -1,0 +1,12 @@
+// ARGS: -E main -T ps_5_0
+struct Material
+{
+    float4 DiffuseAlbedo;
+    float Roughness;
+};
+
+float4 main() : SV_Target
+{
+    Material mat = (Material)0;
+    return mat.Albedo;
+}

@@ -1,0 +1,6 @@
+// ARGS: -E main -T ps_5_0
+float4 main() : SV_Target
+{
+    Colour c;
+    return 1.0f;
+}

@@ -1,0 +1,117 @@
+"""`hlslc eval`: run one function of a shader over a batch of lanes, on either backend.
+
+Stage: runtime (command line).  Reads IN.npz (and U.npz) under the shared contract
+(`hlslc.run.contract`), compiles FILE, evaluates -F FUNCTION with `--backend numpy|gl`, and
+writes OUT.npz.  Invariants: nothing the user gave is overwritten silently (an existing -o
+needs --force, and -o may never name an input file); bad NPZ content is an `hlslc: error:`
+with exit status 1, never a traceback; `--time` reports the best of K evaluations only
+(compilation and file I/O excluded) as the line `contract.format_timing` makes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+import zipfile
+
+import numpy as np
+
+from hlslc.diagnostics import CompileError, Diagnostic
+from hlslc.run import contract
+
+
+def _fail(message: str) -> CompileError:
+    return CompileError([Diagnostic("error", message, None)])
+
+
+def _same_file(a: str, b: str) -> bool:
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return os.path.abspath(a) == os.path.abspath(b)
+
+
+def load_npz(path: str, what: str) -> dict[str, np.ndarray]:
+    """The arrays of an NPZ file (pickles refused); any problem is a clean error."""
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            if not isinstance(data, np.lib.npyio.NpzFile):
+                raise _fail(f"{what} file '{path}' is a .npy array, not an .npz archive")
+            return {key: data[key] for key in data.files}
+    except CompileError:
+        raise
+    except FileNotFoundError:
+        raise _fail(f"cannot open {what} file '{path}': no such file") from None
+    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
+        raise _fail(f"cannot read {what} file '{path}': {exc}") from None
+
+
+def write_npz(path: str, arrays: dict[str, np.ndarray]) -> None:
+    """Write atomically: a temporary file in the same folder, then a rename."""
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".hlslc-", suffix=".npz", dir=folder)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            np.savez(fh, **{k: np.ascontiguousarray(v) for k, v in arrays.items()})
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _load_backend(name: str):
+    if name == "numpy":
+        from hlslc.run.np import load_function
+    else:
+        from hlslc.run.gl import load_function
+    return load_function
+
+
+def cmd_eval(args: argparse.Namespace) -> int:
+    from hlslc.cli import UsageError, options_from_args
+    from hlslc.compiler import compile_file
+
+    if args.repeat < 1:
+        raise UsageError("--repeat must be at least 1")
+    for given, what in ((args.inputs, "inputs"), (args.uniforms, "uniforms"),
+                        (args.file, "source")):
+        if given is not None and os.path.exists(args.output) and _same_file(given, args.output):
+            raise _fail(f"-o '{args.output}' is the {what} file; refusing to overwrite it")
+    if os.path.exists(args.output) and not args.force:
+        raise _fail(f"output file '{args.output}' exists (use --force to overwrite it)")
+    options = options_from_args(args)
+    compiled = compile_file(args.file, options)
+    compiled.diagnostics.print()
+    module = compiled.module
+    if module.function(args.function) is None:
+        known = ", ".join(dict.fromkeys(f.sig.name for f in module.functions)) or "none"
+        raise _fail(f"no function named '{args.function}' in '{args.file}' "
+                    f"(functions: {known})")
+    inputs = load_npz(args.inputs, "inputs")
+    uniforms = load_npz(args.uniforms, "uniforms") if args.uniforms else {}
+    load_function = _load_backend(args.backend)
+    kwargs = {"dtype": args.dtype}
+    if args.backend == "numpy":
+        kwargs["fp"] = args.fp
+    elif args.fp != "d3d":
+        raise UsageError("--fp ieee is a NumPy backend mode; the GL backend runs the driver's "
+                         "own float rules")
+    try:
+        ev = load_function(module, args.function, **kwargs)
+        best = float("inf")
+        result = None
+        for _ in range(args.repeat):
+            t0 = time.perf_counter()
+            result = ev(inputs, uniforms)
+            best = min(best, time.perf_counter() - t0)
+    except ValueError as exc:
+        raise _fail(str(exc)) from None
+    if args.time:
+        n = contract.lane_count(contract.check_inputs(ev.signature, inputs), ev.signature)
+        print(contract.format_timing(n, best), file=sys.stderr)
+    write_npz(args.output, result)
+    return 0

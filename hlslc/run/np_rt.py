@@ -1,0 +1,586 @@
+"""The NumPy runtime: the functions code emitted by `hlslc.back.numpy` calls as `rt.<name>`.
+
+Stage: runtime (NumPy execution).  One `Runtime` instance is bound to an arithmetic width
+(`dtype`: float16, float32 or float64; every HLSL float kind computes in it, int is int32, uint
+uint32, bool bool) and a floating-point mode (`fp`: 'd3d' or 'ieee', see docs/numpy.md).
+
+Value representation (the invariant every function here relies on and keeps):
+
+* Every value carries the **lane axis last**: a scalar is `(L,)`, a vector `(n, L)`, a matrix
+  `(rows, cols, L)` in HLSL math order, a numeric array `(length, ..., L)`.  `L` is the number
+  of lanes of the chunk being evaluated, or 1 for a lane-invariant (uniform) value, which then
+  broadcasts.  Keeping the lanes last makes every component a contiguous row, so
+  `scalar * vector` broadcasts as `(L,) * (3, L)` along the fast axis.
+* A struct is a dict `{field name: value}`; an array of structs a list of such dicts.
+* Values are never modified in place once bound to a variable: every update (`setf`, `seti`,
+  `setc`, `scatter`) builds a new value, so struct and array copies can share storage.
+* Masks are bool `(L,)` arrays, or None for "every lane".
+
+The 'd3d' mode follows the D3D10+ float rules: `min`/`max` return the non-NaN operand,
+`saturate(NaN)` is 0, and at float32 denormals are flushed at the inputs and outputs of the
+evaluation and of the operations that produce them in practice (`pow`, `exp`, `exp2`); the
+flush is what keeps `np.power` off its ~60 ns/element underflow path.  `pow` follows the
+`exp2(y * log2(x))` expansion every D3D compiler emits: NaN for x < 0 and for pow(0, 0).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+FLOAT_DTYPES = {"float16": np.float16, "float32": np.float32, "float64": np.float64}
+FP_MODES = ("d3d", "ieee")
+
+_FLT_MIN = np.float32(1.1754944e-38)  # the smallest normal float32
+LOOP_LIMIT = 1 << 20  # iterations per loop per call before an evaluation is aborted
+_BITS = {1: np.uint8, 2: np.uint16, 4: np.uint32, 8: np.uint64}
+
+
+class Runtime:
+    """The `rt` object of one emitted module: intrinsics and helpers for one dtype and mode."""
+
+    def __init__(self, dtype: str = "float32", fp: str = "d3d") -> None:
+        if dtype not in FLOAT_DTYPES:
+            raise ValueError(f"dtype must be one of {', '.join(FLOAT_DTYPES)}, not {dtype!r}")
+        if fp not in FP_MODES:
+            raise ValueError(f"fp must be 'd3d' or 'ieee', not {fp!r}")
+        self.F = np.dtype(FLOAT_DTYPES[dtype])
+        self.fp = fp
+        self.d3d = fp == "d3d"
+        # Only float32 flushes: D3D keeps double denormals, and half subnormals are normal
+        # float32 values inside NumPy's float16 loops (no slow path to avoid).
+        self.flush = self.d3d and self.F == np.float32
+        self.INF = self.F.type(math.inf)
+        self.NAN = self.F.type(math.nan)
+        self._one = self.F.type(1)
+        self._zero = self.F.type(0)
+        self._bounds_cache: dict = {}
+        self._kinds = {"f": self.F, "i": np.dtype(np.int32), "u": np.dtype(np.uint32),
+                       "b": np.dtype(np.bool_)}
+        if self.d3d:
+            self.max, self.min = np.fmax, np.fmin
+        else:
+            self.max, self.min = np.maximum, np.minimum
+
+    # --- constants, shapes, conversions -------------------------------------------------------
+
+    def const(self, kind: str, value) -> np.ndarray:
+        """A literal as a lane-invariant `(1,)` array of its kind."""
+        return np.array([value], dtype=self._kinds[kind])
+
+    def zeros(self, kind: str, shape: tuple[int, ...]) -> np.ndarray:
+        """The zero value of a numeric type (shape without lanes), lane-invariant."""
+        return np.zeros(tuple(shape) + (1,), dtype=self._kinds[kind])
+
+    def splat(self, x, shape: tuple[int, ...]) -> np.ndarray:
+        x = np.asarray(x)
+        if x.ndim == 0:
+            x = x.reshape(1)
+        return np.broadcast_to(x, tuple(shape) + x.shape)
+
+    def vec(self, shape: tuple[int, ...], *parts) -> np.ndarray:
+        """A vector/matrix from parts whose components, concatenated, are its components."""
+        dtype = np.result_type(*parts)
+        lanes = max(np.shape(p)[-1] for p in parts)
+        count = int(np.prod(shape))
+        out = np.empty((count, lanes), dtype=dtype)
+        k = 0
+        for p in parts:
+            p = np.asarray(p)
+            if p.ndim == 1:
+                out[k] = p
+                k += 1
+            else:
+                flat = p.reshape(-1, p.shape[-1])
+                out[k:k + flat.shape[0]] = flat
+                k += flat.shape[0]
+        return out.reshape(tuple(shape) + (lanes,))
+
+    def arr(self, *elements) -> np.ndarray:
+        """A numeric array value from its elements (lane axes broadcast)."""
+        return np.stack(np.broadcast_arrays(*elements))
+
+    def to_f(self, x) -> np.ndarray:
+        return np.asarray(x).astype(self.F)
+
+    def to_b(self, x) -> np.ndarray:
+        return np.asarray(x) != 0
+
+    def to_i(self, x) -> np.ndarray:
+        x = np.asarray(x)
+        if x.dtype.kind == "f":
+            return self._f2int(x, np.int32)
+        return x.astype(np.int32)
+
+    def to_u(self, x) -> np.ndarray:
+        x = np.asarray(x)
+        if x.dtype.kind == "f":
+            return self._f2int(x, np.uint32)
+        return x.astype(np.uint32)
+
+    def _f2int(self, x: np.ndarray, dtype) -> np.ndarray:
+        """D3D ftoi/ftou: truncate toward zero, saturate at the range, NaN -> 0."""
+        info = np.iinfo(dtype)
+        with np.errstate(invalid="ignore"):
+            t = np.trunc(x.astype(np.float64))
+            t = np.where(np.isnan(t), 0.0, np.clip(t, info.min, info.max))
+        return t.astype(dtype)
+
+    # --- masks and control flow ---------------------------------------------------------------
+
+    @staticmethod
+    def u(c) -> bool:
+        """The Python truth of a lane-invariant bool value (the emitter proved it uniform)."""
+        return bool(np.asarray(c).reshape(-1)[0])
+
+    @staticmethod
+    def some(m) -> bool:
+        """Whether mask m has an active lane (None: every lane is active)."""
+        return True if m is None else bool(m.any())
+
+    @staticmethod
+    def and_(m, c):
+        """m & c where m None means every lane."""
+        return c if m is None else m & c
+
+    @staticmethod
+    def andnot(m, c):
+        return ~c if m is None else m & ~c
+
+    @staticmethod
+    def acc(acc, m):
+        """acc | m where acc None means no lane (an accumulator of retired lanes)."""
+        return m if acc is None else acc | m
+
+    @staticmethod
+    def live(g, m) -> np.ndarray:
+        """m as an array (None: every lane of the chunk)."""
+        return np.ones(g["#n"], dtype=bool) if m is None else m
+
+    @staticmethod
+    def iterations():
+        """The iterations a loop may run before it is declared a runaway."""
+        return range(LOOP_LIMIT)
+
+    @staticmethod
+    def runaway():
+        raise RuntimeError(f"a loop ran more than {LOOP_LIMIT} iterations (an infinite loop?)")
+
+    @staticmethod
+    def ones(g) -> np.ndarray:
+        return np.ones(g["#n"], dtype=bool)
+
+    @staticmethod
+    def none_like(m) -> np.ndarray:
+        return np.zeros_like(m)
+
+    def ret(self, rv, m, v):
+        """The return value after lanes `m` return `v` (rv None: no lane returned yet)."""
+        if rv is None or m is None:
+            return v
+        return self.select(m, v, rv)
+
+    @staticmethod
+    def fin(rv, zero):
+        return zero if rv is None else rv
+
+    def select(self, m, a, b):
+        """Per lane (or per component, for a vector mask) `a` where m else `b`.
+
+        Floats and ints select by bit masks: NumPy's `where` branches per element and costs
+        ~3 ns/element on incoherent masks, the bit select ~0.3 ns whatever the mask."""
+        if m is None:
+            return a
+        if isinstance(a, dict):
+            return {k: self.select(m, a[k], b[k]) for k in a}
+        if isinstance(a, list):
+            return [self.select(m, x, y) for x, y in zip(a, b, strict=True)]
+        a = np.asarray(a)
+        b = np.asarray(b)
+        if a.dtype != b.dtype or a.dtype.kind not in "fiu" or a.ndim == 0 or b.ndim == 0:
+            return np.where(m, a, b)
+        bits = _BITS[a.dtype.itemsize]
+        mb = m.astype(bits)
+        np.negative(mb, out=mb)  # 0 or all ones
+        av = a.view(bits)
+        bv = b.view(bits)
+        r = np.bitwise_and(np.bitwise_xor(av, bv), mb)
+        r ^= bv
+        return r.view(a.dtype)
+
+    # --- reading and writing parts ------------------------------------------------------------
+
+    @staticmethod
+    def setf(s: dict, name: str, v) -> dict:
+        new = dict(s)
+        new[name] = v
+        return new
+
+    def at(self, a, i):
+        """a[i] for a lane-invariant index; out of range reads zero (as D3D cbuffers do)."""
+        k = int(np.asarray(i).reshape(-1)[0])
+        if 0 <= k < len(a):
+            return a[k]
+        return self.zeros_like(a[0])
+
+    def zeros_like(self, v):
+        if isinstance(v, dict):
+            return {k: self.zeros_like(x) for k, x in v.items()}
+        if isinstance(v, list):
+            return [self.zeros_like(x) for x in v]
+        return np.zeros_like(v)
+
+    def gather(self, a, i):
+        """a[i] with a per-lane index; out-of-range lanes read zero."""
+        i = np.asarray(i).astype(np.int64)
+        if isinstance(a, list):
+            if isinstance(a[0], dict):
+                return {k: self.gather([e[k] for e in a], i) for k in a[0]}
+            return self.gather(self.arr(*a), i) if not isinstance(a[0], list) else [
+                self.gather([e[j] for e in a], i) for j in range(len(a[0]))]
+        a = np.asarray(a)
+        n = a.shape[0]
+        ok = (i >= 0) & (i < n)
+        ic = np.where(ok, i, 0)
+        lanes = max(a.shape[-1], ic.shape[-1])
+        src = np.broadcast_to(a, a.shape[:-1] + (lanes,))
+        ic = np.broadcast_to(ic, (lanes,))
+        picked = src[ic, ..., np.arange(lanes)]  # (lanes, *element shape)
+        picked = np.moveaxis(picked, 0, -1)
+        return np.where(np.broadcast_to(ok, (lanes,)), picked, 0).astype(a.dtype)
+
+    def seti(self, a, i, v):
+        """a with element i (lane-invariant index) replaced by v; out of range: unchanged."""
+        k = int(np.asarray(i).reshape(-1)[0])
+        if not 0 <= k < len(a):
+            return a
+        if isinstance(a, list):
+            new = list(a)
+            new[k] = v
+            return new
+        return self._assign_rows(a, (k,), v)
+
+    def setc(self, a, comps: tuple[int, ...], v):
+        """A vector with components `comps` replaced by the rows of v (a scalar for one)."""
+        if len(comps) == 1:
+            return self._assign_rows(a, comps, v)
+        return self._assign_rows(a, comps, v, many=True)
+
+    @staticmethod
+    def _assign_rows(a, rows, v, many=False):
+        a = np.asarray(a)
+        v = np.asarray(v)
+        lanes = max(a.shape[-1], v.shape[-1])
+        new = np.empty(a.shape[:-1] + (lanes,), dtype=a.dtype)
+        new[...] = a
+        if many:
+            new[list(rows)] = v
+        else:
+            new[rows[0]] = v
+        return new
+
+    def scatter(self, a, i, v, m):
+        """a with element i (per-lane index) replaced by v in the lanes of mask m."""
+        i = np.asarray(i)
+        if isinstance(a, list):
+            return [self.select(self.and_(m, i == k), v, e) for k, e in enumerate(a)]
+        a = np.asarray(a)
+        rows = []
+        for k in range(a.shape[0]):
+            hit = self.and_(m, i == k)
+            rows.append(self.select(hit, np.broadcast_to(v, np.broadcast_shapes(
+                np.shape(v), a[k].shape)).astype(a.dtype), np.asarray(a[k])))
+        return self.arr(*rows)
+
+    # --- integer arithmetic -------------------------------------------------------------------
+
+    @staticmethod
+    def idiv(a, b):
+        """Integer division truncating toward zero; x / 0 is -1 (all bits set, as D3D's udiv)."""
+        a, b = np.broadcast_arrays(np.asarray(a), np.asarray(b))
+        zero = b == 0
+        bs = np.where(zero, 1, b)
+        with np.errstate(all="ignore"):
+            q = (a - np.fmod(a, bs)) // bs
+        return np.where(zero, np.array(-1).astype(a.dtype), q).astype(a.dtype)
+
+    @staticmethod
+    def imod(a, b):
+        """Integer remainder with the sign of the dividend (C); x % 0 is all bits set."""
+        a, b = np.broadcast_arrays(np.asarray(a), np.asarray(b))
+        zero = b == 0
+        r = np.fmod(a, np.where(zero, 1, b))
+        return np.where(zero, np.array(-1).astype(a.dtype), r).astype(a.dtype)
+
+    @staticmethod
+    def shl(a, b):
+        """a << (b & 31): HLSL uses the low five bits of the shift count."""
+        return np.left_shift(a, np.asarray(b).astype(a.dtype) & 31)
+
+    @staticmethod
+    def shr(a, b):
+        return np.right_shift(a, np.asarray(b).astype(a.dtype) & 31)
+
+    # --- flushing -----------------------------------------------------------------------------
+
+    def ftz(self, x):
+        """Flush float32 denormals to sign-preserving zero (d3d at float32; else identity)."""
+        if not self.flush:
+            return x
+        x = np.asarray(x)
+        if x.dtype != np.float32:
+            return x
+        tiny = np.abs(x) < _FLT_MIN
+        if not tiny.any():
+            return x
+        return np.where(tiny, x * np.float32(0), x)
+
+    # --- intrinsics (names as in the `numpy` column of hlslc.ir.intrinsics) -------------------
+
+    abs = staticmethod(np.abs)
+    acos = staticmethod(np.arccos)
+    asin = staticmethod(np.arcsin)
+    atan = staticmethod(np.arctan)
+    atan2 = staticmethod(np.arctan2)
+    ceil = staticmethod(np.ceil)
+    cos = staticmethod(np.cos)
+    floor = staticmethod(np.floor)
+    fmod = staticmethod(np.fmod)
+    isinf = staticmethod(np.isinf)
+    isnan = staticmethod(np.isnan)
+    log = staticmethod(np.log)
+    log10 = staticmethod(np.log10)
+    log2 = staticmethod(np.log2)
+    round = staticmethod(np.rint)  # ties to even, as HLSL round
+    sin = staticmethod(np.sin)
+    sqrt = staticmethod(np.sqrt)
+    tan = staticmethod(np.tan)
+    trunc = staticmethod(np.trunc)
+
+    @staticmethod
+    def all(x):
+        x = np.asarray(x) != 0
+        return x if x.ndim <= 1 else x.all(axis=tuple(range(x.ndim - 1)))
+
+    @staticmethod
+    def any(x):
+        x = np.asarray(x) != 0
+        return x if x.ndim <= 1 else x.any(axis=tuple(range(x.ndim - 1)))
+
+    def clamp(self, x, lo, hi):
+        return self.min(self.max(x, lo), hi)
+
+    def saturate(self, x):
+        if self.d3d:  # fmax first: NaN becomes 0
+            return np.fmin(np.fmax(x, self._zero), self._one)
+        return np.minimum(np.maximum(x, self._zero), self._one)
+
+    @staticmethod
+    def cross(a, b):
+        return np.stack([a[1] * b[2] - a[2] * b[1],
+                         a[2] * b[0] - a[0] * b[2],
+                         a[0] * b[1] - a[1] * b[0]])
+
+    def degrees(self, x):
+        return x * self.F.type(180.0 / math.pi)
+
+    def radians(self, x):
+        return x * self.F.type(math.pi / 180.0)
+
+    @staticmethod
+    def dot(a, b):
+        """Sum of component products, accumulated in component order (one einsum pass: the
+        fastest form on (n, lanes) operands)."""
+        return np.einsum("i...,i...->...", a, b)
+
+    def length(self, v):
+        return np.sqrt(self.dot(v, v))
+
+    def distance(self, a, b):
+        return self.length(a - b)
+
+    def normalize(self, v):
+        return v / np.sqrt(self.dot(v, v))
+
+    def rsqrt(self, x):
+        return self._one / np.sqrt(x)
+
+    def rcp(self, x):
+        return self._one / x
+
+    def exp(self, x):
+        if not self.flush:
+            return np.exp(x)
+        low = x < np.float32(-87.33654)  # exp(x) < FLT_MIN: flushed, and off the slow path
+        if not low.any():
+            return np.exp(x)
+        return np.where(low, np.float32(0), np.exp(np.where(low, np.float32(0), x)))
+
+    def exp2(self, x):
+        if not self.flush:
+            return np.exp2(x)
+        low = x < np.float32(-126)
+        if not low.any():
+            return np.exp2(x)
+        return np.where(low, np.float32(0), np.exp2(np.where(low, np.float32(0), x)))
+
+    def pow(self, x, y):
+        """d3d: exp2(y * log2(x)) in meaning -- NaN for x < 0 and for pow(0, 0), inf for 0 to a
+        negative power, underflow flushed at float32 -- computed with np.power for accuracy.
+        ieee: np.power as is (pow(0, 0) = 1, underflow gradual and slow)."""
+        if not self.d3d:
+            return np.power(x, y)
+        if self.F == np.float16:  # NumPy's half pow is scalar (~50 ns); float32 is exact here
+            r = self.pow32(np.asarray(x, np.float32), np.asarray(y, np.float32))
+            return r.astype(np.float16)
+        if self.F == np.float32:
+            return self.pow32(x, y)
+        return self._pow_general(x, y)
+
+    def pow32(self, x, y):
+        """float32 d3d pow that stays off np.power's slow paths (~200 ns per element for a
+        result below 2^-126 or above 2^126, against ~1 ns otherwise)."""
+        x = np.asarray(x, np.float32)
+        y = np.asarray(y, np.float32)
+        if y.shape[-1] == 1 and y.size <= 16:
+            bounds = self._pow_bounds(y)
+            if bounds is not None and x.size and bool(x.min() >= 0) and \
+                    bool(np.all(x.max() < bounds[2])):
+                # A lane-invariant positive exponent (Blinn-Phong's m, a spot power) and a
+                # non-negative base: clamp the base to where x^y >= 2^-125 (fast), zero the
+                # lanes below, and redo the thin band [2^-126, 2^-125) exactly in float64.
+                lo_t, lo_c, _hi = bounds
+                r = np.power(np.maximum(x, lo_c), y)
+                above = x >= lo_c
+                r *= above
+                band = x >= lo_t
+                band &= ~above
+                if band.any():  # a few lanes: their scalar slow path costs less than a pass
+                    idx = np.nonzero(band)
+                    v = np.power(np.broadcast_to(x, r.shape)[idx],
+                                 np.broadcast_to(y, r.shape)[idx])
+                    r[idx] = np.where(v < _FLT_MIN, np.float32(0), v)
+                return r
+        return self._pow_exact(None, x, y, None)
+
+    def _pow_bounds(self, y: np.ndarray):
+        """(band start, clamp, overflow bound) for positive finite exponents y, cached."""
+        key = (y.shape, y.tobytes())
+        hit = self._bounds_cache.get(key)
+        if hit is None:
+            if not (np.all(y > 0) and np.all(np.isfinite(y))):
+                hit = False
+            else:
+                y64 = y.astype(np.float64)
+                lo_t = np.exp2(-126.0 / y64).astype(np.float32)
+                lo_t = np.nextafter(lo_t, np.float32(0))  # err low: band lanes are exact
+                lo_c = np.exp2(-125.0 / y64).astype(np.float32)
+                # 0 is a slow input of np.power too: never clamp below the least normal.
+                lo_t, lo_c = np.maximum(lo_t, _FLT_MIN), np.maximum(lo_c, _FLT_MIN)
+                hi = np.exp2(125.0 / y64).astype(np.float32)
+                hit = (lo_t, lo_c, hi)
+            if len(self._bounds_cache) > 256:
+                self._bounds_cache.clear()
+            self._bounds_cache[key] = hit
+        return hit or None
+
+    def _pow_exact(self, r, x, y, where):
+        """d3d pow in float64 for the lanes `where` of r (all lanes when None), flushed to
+        float32; r is a fresh array of the broadcast shape and is updated in place."""
+        shape = np.broadcast_shapes(np.shape(x), np.shape(y))
+        xb = np.broadcast_to(x, shape)
+        yb = np.broadcast_to(y, shape)
+        if where is not None:
+            where = np.nonzero(np.broadcast_to(where, shape))  # one scan; few lanes
+            xb, yb = xb[where], yb[where]
+        v = self._pow_general(xb.astype(np.float64), yb.astype(np.float64)).astype(np.float32)
+        v = np.where(np.abs(v) < _FLT_MIN, np.float32(0), v)
+        if where is None:
+            return v
+        r[where] = v
+        return r
+
+    @staticmethod
+    def _pow_general(x, y):
+        """d3d pow: np.power for x > 0; 0^y is 0, inf or NaN (y = 0); x < 0 or NaN: NaN."""
+        x = np.asarray(x)
+        pos = x > 0
+        if pos.all():
+            return np.power(x, y)
+        r = np.power(np.where(pos, x, 1).astype(x.dtype), y)
+        nan, inf = np.array(np.nan, r.dtype), np.array(np.inf, r.dtype)
+        at_zero = np.where(y > 0, 0, np.where(y < 0, inf, nan))
+        fill = np.where(x == 0, at_zero, nan)
+        return np.where(pos, r, fill).astype(r.dtype)
+
+    def lerp(self, x, y, s):
+        return x + s * (y - x)
+
+    @staticmethod
+    def mad(a, b, c):
+        return a * b + c
+
+    def sign(self, x):
+        x = np.asarray(x)
+        return (x > 0).astype(np.int32) - (x < 0).astype(np.int32)
+
+    def frac(self, x):
+        return x - np.floor(x)
+
+    def smoothstep(self, a, b, x):
+        t = self.saturate((x - a) / (b - a))
+        return t * t * (self.F.type(3) - self.F.type(2) * t)
+
+    def step(self, y, x):
+        return (x >= y).astype(self.F)
+
+    def reflect(self, i, n):
+        return i - self.F.type(2) * self.dot(n, i) * n
+
+    def refract(self, i, n, eta):
+        d = self.dot(n, i)
+        k = self._one - eta * eta * (self._one - d * d)
+        r = eta * i - (eta * d + np.sqrt(np.fmax(k, self._zero))) * n
+        return np.where(k < 0, self._zero, r).astype(r.dtype)
+
+    @staticmethod
+    def transpose(m):
+        return np.swapaxes(m, 0, 1)
+
+    def determinant(self, m):
+        n = m.shape[0]
+        if n == 1:
+            return m[0, 0]
+        if n == 2:
+            return m[0, 0] * m[1, 1] - m[0, 1] * m[1, 0]
+        # Laplace expansion along row 0; 3x3 and 4x4 only, so the recursion is shallow.
+        total = None
+        for c in range(n):
+            minor = np.delete(np.delete(m, 0, axis=0), c, axis=1)
+            term = m[0, c] * self.determinant(minor)
+            total = term if total is None else (total - term if c % 2 else total + term)
+        return total
+
+    def mul(self, a, b):
+        """HLSL mul by the ranks of its operands (lanes last): scalar, vector or matrix."""
+        ra, rb = np.ndim(a) - 1, np.ndim(b) - 1
+        if ra == 0 or rb == 0:
+            return a * b
+        if ra == 1 and rb == 1:
+            return self.dot(a, b)
+        if ra == 1:  # row vector times matrix: sum_r a[r] * M[r, :]
+            r = a[0] * b[0]
+            for k in range(1, b.shape[0]):
+                r = r + a[k] * b[k]
+            return r
+        if rb == 1:  # matrix times column vector: M[r, :] . v
+            return np.stack([self.dot(a[i], b) for i in range(a.shape[0])])
+        rows = [np.stack([self.dot(a[i], b[:, j]) for j in range(b.shape[1])])
+                for i in range(a.shape[0])]
+        return np.stack(rows)
+
+
+def lanes_last(x: np.ndarray) -> np.ndarray:
+    """(N, *shape) -> (*shape, N)."""
+    return np.moveaxis(x, 0, -1)

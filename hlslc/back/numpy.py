@@ -37,6 +37,7 @@ from hlslc.back.numpy_names import (
 from hlslc.ir import nodes as ir
 from hlslc.ir.intrinsics import INTRINSICS
 from hlslc.ir.types import Array, Matrix, Scalar, ScalarKind, Struct, Type, Vector, scalar_of
+from hlslc.ir.walk import nodes, statements
 
 _KIND_CODE = {ScalarKind.BOOL: "b", ScalarKind.INT: "i", ScalarKind.UINT: "u",
               ScalarKind.HALF: "f", ScalarKind.FLOAT: "f", ScalarKind.DOUBLE: "f"}
@@ -153,7 +154,7 @@ def _written_statics(module: ir.Module) -> set[int]:
     """ids of static globals assigned in some function (those are per-lane variables)."""
     out: set[int] = set()
     for fn in module.functions:
-        for s in _walk_stmts(fn.body):
+        for s in statements(fn.body):
             targets = []
             if isinstance(s, ir.Assign):
                 targets.append(s.target)
@@ -167,46 +168,10 @@ def _written_statics(module: ir.Module) -> set[int]:
     return out
 
 
-def _walk_stmts(s: ir.Stmt):
-    stack = [s]
-    while stack:
-        s = stack.pop()
-        yield s
-        if isinstance(s, ir.Block):
-            stack.extend(reversed(s.stmts))
-        elif isinstance(s, ir.If):
-            stack.append(s.then)
-            if s.orelse is not None:
-                stack.append(s.orelse)
-        elif isinstance(s, ir.Loop):
-            stack.extend((s.cond_prelude, s.body, s.step))
-
-
 def _root_var(e: ir.Expr) -> ir.Var | None:
     while isinstance(e, (ir.Member, ir.Index, ir.Swizzle)):
         e = e.base
     return e.var if isinstance(e, ir.Load) else None
-
-
-def _exprs_of(e: ir.Expr):
-    stack = [e]
-    while stack:
-        e = stack.pop()
-        yield e
-        if isinstance(e, (ir.Member, ir.Swizzle)):
-            stack.append(e.base)
-        elif isinstance(e, ir.Index):
-            stack.extend((e.base, e.index))
-        elif isinstance(e, ir.Unary):
-            stack.append(e.operand)
-        elif isinstance(e, ir.Binary):
-            stack.extend((e.lhs, e.rhs))
-        elif isinstance(e, ir.Select):
-            stack.extend((e.cond, e.true, e.false))
-        elif isinstance(e, (ir.Convert, ir.Splat, ir.Truncate)):
-            stack.append(e.value)
-        elif isinstance(e, (ir.Construct, ir.Intrinsic)):
-            stack.extend(e.args)
 
 
 # --- uniformity ------------------------------------------------------------------------------
@@ -241,7 +206,7 @@ class _Uniformity:
         return id(v) not in self.varying
 
     def uniform(self, e: ir.Expr) -> bool:
-        for x in _exprs_of(e):
+        for x in nodes(e):
             if isinstance(x, ir.Load) and not self.var_uniform(x.var):
                 return False
         return True

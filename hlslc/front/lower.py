@@ -49,6 +49,7 @@ from hlslc.ir.types import (
     matrix,
     vector,
 )
+from hlslc.ir.walk import nodes, statements
 from hlslc.passes.reachable import callees_first
 from hlslc.source import Span
 
@@ -770,22 +771,8 @@ class _Unsized(Type):
 
 def _reads_locals(e: ir.Expr) -> bool:
     """Whether an expression reads a local or parameter (iteratively over its operands)."""
-    stack = [e]
-    while stack:
-        x = stack.pop()
-        if isinstance(x, ir.Load):
-            if x.var.kind in (ir.VarKind.LOCAL, ir.VarKind.PARAM):
-                return True
-            continue
-        for name in x.__slots__:
-            if name in ("type", "span"):
-                continue
-            v = getattr(x, name)
-            if isinstance(v, ir.Expr):
-                stack.append(v)
-            elif isinstance(v, tuple):
-                stack.extend(a for a in v if isinstance(a, ir.Expr))
-    return False
+    return any(isinstance(x, ir.Load) and x.var.kind in (ir.VarKind.LOCAL, ir.VarKind.PARAM)
+               for x in nodes(e))
 
 
 def _ends_in_return(stmts: list[ir.Stmt] | tuple[ir.Stmt, ...]) -> bool:
@@ -809,16 +796,5 @@ def _ends_in_return(stmts: list[ir.Stmt] | tuple[ir.Stmt, ...]) -> bool:
 
 
 def _has_break(block: ir.Block) -> bool:
-    stack = list(block.stmts)
-    while stack:
-        s = stack.pop()
-        if isinstance(s, ir.Break):
-            return True
-        if isinstance(s, ir.Block):
-            stack.extend(s.stmts)
-        elif isinstance(s, ir.If):
-            stack.extend(s.then.stmts)
-            if s.orelse is not None:
-                stack.extend(s.orelse.stmts)
-        # Breaks inside nested loops leave only those loops.
-    return False
+    # Breaks inside nested loops leave only those loops.
+    return any(isinstance(s, ir.Break) for s in statements(block, into_loops=False))

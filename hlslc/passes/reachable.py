@@ -10,27 +10,17 @@ Traversals are iterative: statement nesting depth costs no Python stack.
 from __future__ import annotations
 
 from hlslc.ir import nodes as ir
+from hlslc.ir.walk import statements
 
 
 def calls_in(body: ir.Block) -> list[ir.Signature]:
     """The callees of every `Call` statement in `body`, in source order, repeats removed."""
     out: list[ir.Signature] = []
     seen: set[int] = set()
-    stack: list[ir.Stmt] = [body]
-    while stack:
-        s = stack.pop()
-        if isinstance(s, ir.Call):
-            if id(s.callee) not in seen:
-                seen.add(id(s.callee))
-                out.append(s.callee)
-        elif isinstance(s, ir.Block):
-            stack.extend(reversed(s.stmts))
-        elif isinstance(s, ir.If):
-            if s.orelse is not None:
-                stack.append(s.orelse)
-            stack.append(s.then)
-        elif isinstance(s, ir.Loop):
-            stack.extend((s.step, s.body, s.cond_prelude))
+    for s in statements(body):
+        if isinstance(s, ir.Call) and id(s.callee) not in seen:
+            seen.add(id(s.callee))
+            out.append(s.callee)
     return out
 
 

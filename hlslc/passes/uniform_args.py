@@ -18,7 +18,8 @@ from __future__ import annotations
 
 from hlslc.ir import nodes as ir
 from hlslc.ir.types import Array, Struct
-from hlslc.record import fields, replace
+from hlslc.ir.walk import map_children, statements
+from hlslc.record import replace
 
 
 def specialize_uniform_args(module: ir.Module) -> ir.Module:
@@ -93,27 +94,8 @@ def _whole_uniform(e: ir.Expr) -> ir.Var | None:
     return None
 
 
-def _children(node):
-    for name in fields(node):
-        if name == "span":
-            continue
-        v = getattr(node, name)
-        if isinstance(v, tuple):
-            yield from (x for x in v if isinstance(x, (ir.Expr, ir.Stmt)))
-        elif isinstance(v, (ir.Expr, ir.Stmt)):
-            yield v
-
-
-def _walk(node):
-    yield node
-    for c in _children(node):
-        yield from _walk(c)
-
-
 def _calls(body: ir.Block):
-    for n in _walk(body):
-        if isinstance(n, ir.Call):
-            yield n
+    return (s for s in statements(body) if isinstance(s, ir.Call))
 
 
 def _root(e: ir.Expr) -> ir.Var | None:
@@ -123,7 +105,7 @@ def _root(e: ir.Expr) -> ir.Var | None:
 
 
 def _writes(body: ir.Block, var: ir.Var) -> bool:
-    for n in _walk(body):
+    for n in statements(body):
         if isinstance(n, ir.Assign) and _root(n.target) is var:
             return True
         if isinstance(n, ir.Call):
@@ -144,18 +126,4 @@ def _rewrite(node, loads: dict, sigs: dict, plans: dict):
         args = tuple(_rewrite(a, loads, sigs, plans) for i, a in enumerate(node.args)
                      if i not in drop)
         return ir.Call(sigs[node.callee], args, node.result, node.span)
-    changes = {}
-    for name in fields(node):
-        if name == "span":
-            continue
-        v = getattr(node, name)
-        if isinstance(v, tuple) and any(isinstance(x, (ir.Expr, ir.Stmt)) for x in v):
-            nv = tuple(_rewrite(x, loads, sigs, plans) if isinstance(x, (ir.Expr, ir.Stmt))
-                       else x for x in v)
-            if any(a is not b for a, b in zip(nv, v, strict=True)):
-                changes[name] = nv
-        elif isinstance(v, (ir.Expr, ir.Stmt)):
-            nv = _rewrite(v, loads, sigs, plans)
-            if nv is not v:
-                changes[name] = nv
-    return replace(node, **changes) if changes else node
+    return map_children(node, lambda child: _rewrite(child, loads, sigs, plans))

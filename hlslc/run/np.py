@@ -25,6 +25,7 @@ from hlslc.back.numpy import emit_numpy
 from hlslc.back.numpy_names import func_name
 from hlslc.ir import nodes as ir
 from hlslc.ir.types import Array, Struct, Type
+from hlslc.ir.walk import statements
 from hlslc.run import contract
 from hlslc.run.np_rt import Runtime
 from hlslc.values import normalize_values
@@ -72,21 +73,11 @@ def _reaches_discard(module: ir.Module, sig: ir.Signature) -> bool:
         if id(s) in seen or id(s) not in by_sig:
             continue
         seen.add(id(s))
-        stack: list[ir.Stmt] = [by_sig[id(s)].body]
-        while stack:
-            st = stack.pop()
+        for st in statements(by_sig[id(s)].body):
             if isinstance(st, ir.Discard):
                 return True
             if isinstance(st, ir.Call):
                 todo.append(st.callee)
-            elif isinstance(st, ir.Block):
-                stack.extend(st.stmts)
-            elif isinstance(st, ir.If):
-                stack.append(st.then)
-                if st.orelse is not None:
-                    stack.append(st.orelse)
-            elif isinstance(st, ir.Loop):
-                stack.extend((st.cond_prelude, st.body, st.step))
     return False
 
 

@@ -9,6 +9,8 @@ Each subcommand's work lives in its stage's module; this file only wires argumen
 from __future__ import annotations
 
 import argparse
+import functools
+import gc
 import os
 import sys
 from importlib import import_module
@@ -58,11 +60,24 @@ def _add_source_options(p: argparse.ArgumentParser) -> None:
                        help="pack matrices row-major by default")
 
 
+class _Formatter(argparse.HelpFormatter):
+    """argparse's formatter, minus its `import shutil` (4 ms of every process) for the width."""
+
+    def __init__(self, prog: str) -> None:
+        try:
+            width = os.get_terminal_size().columns - 2
+        except OSError:
+            width = 78
+        super().__init__(prog, width=max(40, width))
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="hlslc", description="HLSL to GLSL/NumPy transpiler and conformance harness")
+        prog="hlslc", description="HLSL to GLSL/NumPy transpiler and conformance harness",
+        formatter_class=_Formatter)
     parser.add_argument("--version", action="version", version=f"hlslc {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    sub.add_parser = functools.partial(sub.add_parser, formatter_class=_Formatter)
 
     c = sub.add_parser("compile", help="translate one entry point")
     _add_source_options(c)
@@ -149,6 +164,19 @@ def cmd_compile(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    # A command is a short-lived process that builds thousands of small acyclic objects: the
+    # cycle collector would only rescan them (a few ms of every compile).  Restored on return,
+    # for callers that run `main` in-process (the tests).
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _main(argv)
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
+def _main(argv: list[str] | None) -> int:
     parser = build_parser()
     try:
         args = parser.parse_args(argv)

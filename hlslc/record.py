@@ -21,6 +21,8 @@ mutable record (not hashable unless `eq=False`), for the lowerer's symbol tables
 
 from __future__ import annotations
 
+from types import FunctionType
+
 
 class _Field:
     __slots__ = ("default", "factory", "compare", "repr")
@@ -118,11 +120,13 @@ def _lazy_init(self, *args: object, **kwargs: object) -> None:
 
 
 def _make_init(cls: type) -> object:
-    params, body, env = [], [], {"_set": object.__setattr__}
-    for i, (fname, spec) in enumerate(cls._field_specs.items()):
+    specs = cls._field_specs
+    if not any(spec.factory is not None for spec in specs.values()):
+        return _init_from_template(cls.__name__, tuple(specs), specs)
+    params, body, env = [], [], {"_set": object.__setattr__, "_MISSING": _MISSING}
+    for i, (fname, spec) in enumerate(specs.items()):
         if spec.factory is not None:
             env[f"_f{i}"] = spec.factory
-            env["_MISSING"] = _MISSING
             params.append(f"{fname}=_MISSING")
             body.append(f"    if {fname} is _MISSING:\n        {fname} = _f{i}()")
         elif spec.default is _MISSING:
@@ -134,6 +138,37 @@ def _make_init(cls: type) -> object:
     src = f"def __init__(self, {', '.join(params)}):\n" + ("\n".join(body) or "    pass") + "\n"
     exec(compile(src, f"<record {cls.__name__}>", "exec"), env)  # noqa: S102 -- our own source
     return env["__init__"]
+
+
+# Compiling an __init__ per class costs ~70 us; renaming a compiled template costs ~2 us.  A
+# template for n fields is `def __init__(self, f0, ..): _set(self, 'f0', f0); ...`; a record's
+# __init__ is that code object with the parameter names and the attribute-name constants
+# replaced by the record's field names, and its defaults attached as __defaults__.
+_TEMPLATES: dict[int, object] = {}
+_GLOBALS = {"_set": object.__setattr__}
+
+
+def _template(n: int):
+    code = _TEMPLATES.get(n)
+    if code is None:
+        names = [f"f{i}" for i in range(n)]
+        body = "".join(f"    _set(self, {name!r}, {name})\n" for name in names) or "    pass\n"
+        src = f"def __init__(self{''.join(', ' + name for name in names)}):\n{body}"
+        namespace: dict = {}
+        exec(compile(src, "<record template>", "exec"), _GLOBALS, namespace)  # noqa: S102
+        code = _TEMPLATES[n] = namespace["__init__"].__code__
+    return code
+
+
+def _init_from_template(name: str, names: tuple[str, ...], specs) -> object:
+    code = _template(len(names))
+    renamed = {f"f{i}": real for i, real in enumerate(names)}
+    code = code.replace(
+        co_varnames=("self",) + names + code.co_varnames[len(names) + 1:],
+        co_consts=tuple(renamed.get(c, c) if isinstance(c, str) else c for c in code.co_consts),
+        co_name="__init__", co_qualname=f"{name}.__init__")
+    defaults = tuple(specs[f].default for f in names if specs[f].default is not _MISSING)
+    return FunctionType(code, _GLOBALS, "__init__", defaults or None)
 
 
 def fields(obj: Record | type) -> tuple[str, ...]:

@@ -70,17 +70,17 @@ def run(quick: bool = False) -> str:
     if glslang:
         # .pyc files make imports fast; the environment may forbid writing them lazily
         # (PYTHONDONTWRITEBYTECODE), so compile them once up front, as an installer would.
-        import lark
-
         import hlslc
 
-        for pkg in (hlslc, lark):
-            compileall.compile_dir(os.path.dirname(pkg.__file__), quiet=1)
+        compileall.compile_dir(os.path.dirname(hlslc.__file__), quiet=1)
         prepeat = 10 if quick else 30
         with tempfile.TemporaryDirectory() as tmp:
+            # The console script next to the interpreter is what a user runs (`-m` adds runpy).
+            script = os.path.join(os.path.dirname(sys.executable), "hlslc")
+            hlslc_cmd = [script] if os.path.exists(script) else [sys.executable, "-m", "hlslc"]
             cmds = {
-                "hlslc": [sys.executable, "-m", "hlslc", "compile", SHADER, "-E", "PS", "-T",
-                          "ps_5_0", "--target", "ir", "-o", os.path.join(tmp, "ps.ir")],
+                "hlslc": hlslc_cmd + ["compile", SHADER, "-E", "PS", "-T", "ps_5_0", "--target",
+                                      "ir", "-o", os.path.join(tmp, "ps.ir")],
                 "glslangValidator": [glslang, "-D", "-V", "-S", "frag", "-e", "PS", SHADER,
                                      "-o", os.path.join(tmp, "ps.spv")],
                 "python (empty)": [sys.executable, "-c", "pass"],
@@ -89,7 +89,8 @@ def run(quick: bool = False) -> str:
         ratio = med["hlslc"] / med["glslangValidator"]
         lines.append("")
         lines.append(f"Whole processes, median of {prepeat} interleaved runs "
-                     f"(`{os.path.basename(sys.executable)}` from `{sys.prefix}`):\n")
+                     f"(`{' '.join(os.path.basename(c) for c in hlslc_cmd)}` from "
+                     f"`{sys.prefix}`):\n")
         lines.append("| command | median |")
         lines.append("|---|---|")
         for name, t in med.items():

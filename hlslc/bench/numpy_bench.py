@@ -19,7 +19,7 @@ import sys
 import numpy as np
 
 from hlslc.bench import REPO_ROOT, header
-from hlslc.bench.timing import best_and_median
+from hlslc.bench.timing import interleaved_medians
 
 SHADER = os.path.join(REPO_ROOT, "reference", "Default.hlsl")
 LIGHT_SETS = {"3 directional": (3, 0, 0), "1 dir + 4 point + 4 spot": (1, 4, 4)}
@@ -193,9 +193,11 @@ def _time_pair(counts, n, dtype, repeat):
     u = scene(*counts)
     inputs = lanes(n)
     ev = load_function(module, "PS", dtype=dtype)
-    t_emit, _ = best_and_median(lambda: ev(inputs, u), repeat)
-    t_hand, _ = best_and_median(
-        lambda: hand_ps(inputs["pin.PosW"], inputs["pin.NormalW"], u, counts, dtype), repeat)
+    med = interleaved_medians({
+        "emitted": lambda: ev(inputs, u),
+        "hand": lambda: hand_ps(inputs["pin.PosW"], inputs["pin.NormalW"], u, counts, dtype),
+    }, repeat)
+    t_emit, t_hand = med["emitted"], med["hand"]
     got = ev(inputs, u)["return"].astype(np.float64)
     ref = hand_ps(inputs["pin.PosW"], inputs["pin.NormalW"], u, counts, np.float64)
     with np.errstate(all="ignore"):
@@ -221,9 +223,10 @@ def peak_memory_subprocess(n: int, counts=(3, 0, 0)) -> float:
 
 def run(quick: bool = False) -> str:
     n = 1 << (18 if quick else 20)
-    repeat = 2 if quick else 5
+    repeat = 3 if quick else 7
     lines = [header("NumPy backend vs hand-optimized NumPy (reference PS)"), "",
-             f"{n} lanes of reference/Default.hlsl `PS`, best of {repeat} runs; baseline: "
+             f"{n} lanes of reference/Default.hlsl `PS`, median of {repeat} interleaved runs; "
+             "baseline: "
              "`hand_ps` in hlslc/bench/numpy_bench.py.", "",
              "| lights | dtype | emitted ns/lane | hand ns/lane | ratio | max rel diff |",
              "|---|---|---|---|---|---|"]

@@ -25,6 +25,22 @@ def best_and_median(fn: Callable[[], object], repeat: int, warmup: int = 1) -> t
     return min(times), statistics.median(times)
 
 
+def interleaved_medians(fns: dict[str, Callable[[], object]], repeat: int,
+                        warmup: int = 1) -> dict[str, float]:
+    """Median wall time in seconds of each function, the functions run in turn `repeat` times
+    so that load on the shared machine hits all of them alike."""
+    for _ in range(warmup):
+        for fn in fns.values():
+            fn()
+    times: dict[str, list[float]] = {name: [] for name in fns}
+    for _ in range(repeat):
+        for name, fn in fns.items():
+            t0 = time.perf_counter()
+            fn()
+            times[name].append(time.perf_counter() - t0)
+    return {name: statistics.median(ts) for name, ts in times.items()}
+
+
 def process_medians(commands: dict[str, Sequence[str]], repeat: int,
                     env: dict[str, str] | None = None) -> dict[str, float]:
     """Median wall time in seconds of each command, run `repeat` times interleaved.

@@ -66,6 +66,7 @@ _COMPARE = ("<", ">", "<=", ">=", "==", "!=")
 _LOGICAL = ("&&", "||")
 
 _SWIZZLE_SETS = ("xyzw", "rgba")
+_WORD_CHARS = frozenset("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_")
 _MATRIX_ELEMENT = re.compile(r"_m([0-3])([0-3])|_([1-4])([1-4])")
 
 
@@ -78,15 +79,17 @@ def word_span(span: Span | None, word: str, *, last: bool = False) -> Span | Non
     text = span.file.line_text(span.line)
     start = span.col - 1
     seg = text[start:start + span.length]
-    if word[0].isalnum() or word[0] == "_":
-        pattern = rf"(?<![A-Za-z0-9_]){re.escape(word)}(?![A-Za-z0-9_])"
-    else:
-        pattern = re.escape(word)
-    found = list(re.finditer(pattern, seg))
-    if not found:
-        return span
-    m = found[-1] if last else found[0]
-    return Span(span.file, span.line, start + m.start() + 1, len(word))
+    # str.find, not a regex per word: compiling those cost milliseconds of every process.
+    whole_word = word[0].isalnum() or word[0] == "_"
+    n = len(word)
+    pos = seg.rfind(word) if last else seg.find(word)
+    while pos >= 0:
+        if not whole_word or (
+                (pos == 0 or seg[pos - 1] not in _WORD_CHARS)
+                and (pos + n == len(seg) or seg[pos + n] not in _WORD_CHARS)):
+            return Span(span.file, span.line, start + pos + 1, n)
+        pos = seg.rfind(word, 0, pos + n - 1) if last else seg.find(word, pos + 1)
+    return span
 
 
 def tail_span(span: Span | None, name: str) -> Span | None:

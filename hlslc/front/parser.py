@@ -6,15 +6,20 @@ recover well, so the first syntax error ends the parse).  Nothing else escapes: 
 parser failures, nesting limits and bad literals all become diagnostics with a span.
 
 How it works:
-- The grammar (grammar.lark) is compiled once per process; the compiled tables are cached on
-  disk (user cache dir), which makes a cold process start about 10x cheaper than analysing
-  the grammar.
+- grammar.lark is the one definition of the syntax.  `python -m hlslc.front.gen_tables` runs
+  Lark's analysis of it at development time and writes _tables.py (plain literals: the
+  terminals, the LALR table, how each rule's children reach the builder); lexer.py and
+  lalr.py run those tables the way Lark's contextual lexer and LALR parser would.  A process
+  pays about 3 ms to set that up and never imports Lark.  When grammar.lark no longer matches
+  the tables' hash (edited, not regenerated), or with HLSLC_PARSER=lark, Lark itself runs the
+  grammar instead (its analysis cached on disk in the user cache dir); both paths give the
+  same trees and the same diagnostics (tests/test_parser_tables.py).
 - A postlexer turns identifiers that name types into TYPE_NAME (builtin types, and struct or
   typedef names as soon as their declaration starts) and texture/sampler/buffer object names
   into RESOURCE_TYPE.  With types known to the lexer, `(T)x` (cast) and `(x)` (parentheses)
   are different token sequences and the LALR(1) grammar needs no backtracking.
-- `_Builder` is passed to Lark as `transformer=`, so each reduction builds its AST node at
-  once: no parse tree is built and nothing walks a tree recursively.
+- Each reduction calls its `_Builder` method at once (lalr.Parser, or Lark with the builder
+  as `transformer=`): no parse tree is built and nothing walks a tree recursively.
 
 Invariants of the result:
 - Every node has `span` = origin.span(start, length) of the text it covers.
@@ -25,25 +30,19 @@ Invariants of the result:
 
 from __future__ import annotations
 
-import hashlib
+import _thread  # not `threading`: its import costs a millisecond of every process
 import os
 import re
 import sys
-import threading
-from pathlib import Path
-
-import lark
-from lark import Lark, Token, Transformer
-from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
-from lark.lark import PostLex
 
 from hlslc.diagnostics import CompileError, Diagnostics, Label
 from hlslc.front import ast
+from hlslc.front.lexer import Token, UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 from hlslc.source import OriginMap, Span
 
 NESTING_LIMIT = 256
 
-GRAMMAR_PATH = Path(__file__).with_name("grammar.lark")
+GRAMMAR_PATH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "grammar.lark")
 
 # --- type names the lexer must know ----------------------------------------------------------
 
@@ -113,7 +112,7 @@ class _State:
     """Everything one parse needs besides the Lark tables (one per `parse` call)."""
 
     __slots__ = ("origin", "diags", "info", "user_types", "brackets", "bracket_after", "last",
-                 "before", "stmt_first", "text")
+                 "before", "stmt_first", "text", "literals")
 
     def __init__(self, text: str, origin: OriginMap, diags: Diagnostics) -> None:
         self.text = text
@@ -127,10 +126,12 @@ class _State:
         self.last: Token | None = None  # the last token handed to the parser
         self.before: Token | None = None  # the one before it
         self.stmt_first: Token | None = None  # first token of the current statement
+        self.literals: dict[str, str] = {}  # string terminal -> its text (error wording)
 
 
-class _TypeNames(PostLex):
-    """Retypes identifiers (see the module docstring) and enforces the bracket limit."""
+class _TypeNames:
+    """Retypes identifiers (see the module docstring) and enforces the bracket limit (the
+    postlexer of both paths: Lark's `postlex=` and the table-driven lexer's consumer)."""
 
     always_accept = ("IDENT",)
 
@@ -204,11 +205,11 @@ _BINARY_PRECEDENCE = {
 }  # fmt: skip
 
 
-class _Builder(Transformer):
-    """The reductions: one method per rule or alias of grammar.lark, each building a node."""
+class _Builder:
+    """The reductions: one method per rule or alias of grammar.lark, each building a node
+    (called by lalr.Parser, or by Lark as its `transformer=`)."""
 
     def __init__(self) -> None:
-        super().__init__()
         self.state: _State | None = None
 
     # -- helpers --
@@ -582,50 +583,132 @@ class _Builder(Transformer):
         return float(text), suffix  # overflow gives inf; the lowerer warns
 
 
-# --- the Lark object, built once per process ---------------------------------------------------
+# --- the two ways to run the grammar ------------------------------------------------------------
+#
+# The table path (the default): _tables.py, generated from grammar.lark by gen_tables, is run
+# by lexer.Lexer and lalr.Parser; a process pays ~3 ms to set it up and never imports Lark.
+# The Lark path: Lark compiles grammar.lark itself (tens of ms even with its disk cache).  It
+# is used when the tables are stale (grammar.lark edited since they were generated: the
+# tables' hash differs) or when HLSLC_PARSER=lark; tests run both and compare.
 
 _POSTLEX = _TypeNames()
 _BUILDER = _Builder()
-_LOCK = threading.Lock()
-_LARK: Lark | None = None
+_LOCK = _thread.allocate_lock()  # the postlexer and builder keep per-parse state
+_LARK = None  # the process's Lark object (Lark path), built on first use
+
+
+class _Tables:
+    """The table path's lexer and parser (built once per process)."""
+
+    def __init__(self, tables) -> None:
+        from hlslc.front.lalr import Parser
+        from hlslc.front.lexer import Lexer
+
+        self.parser = Parser(tables, _BUILDER)
+        self.lexer = Lexer(tables, self.parser.rows)
+        self.literals = tables.LITERALS
+
+
+_TABLES: _Tables | None = None  # built on first use
+_TABLES_FRESH: bool | None = None  # whether _tables.py matches grammar.lark (None: unchecked)
+
+
+def _sha256_hex(data: bytes) -> str:
+    # CPython's own SHA-256 module: hashlib would load OpenSSL (~4 ms of start-up).
+    try:
+        if sys.version_info >= (3, 12):
+            from _sha2 import sha256
+        else:
+            from _sha256 import sha256
+    except ImportError:
+        from hashlib import sha256
+    return sha256(data).hexdigest()
+
+
+def _table_path() -> _Tables:
+    global _TABLES
+    if _TABLES is None:
+        from hlslc.front import _tables
+
+        with _LOCK:
+            if _TABLES is None:
+                _TABLES = _Tables(_tables)
+    return _TABLES
+
+
+def _fresh_tables() -> _Tables | None:
+    """The table path, or None when _tables.py does not match grammar.lark (silently: the
+    Lark path then gives the same results, only slower)."""
+    global _TABLES_FRESH
+    if _TABLES_FRESH is None:
+        try:
+            from hlslc.front import _tables
+        except ImportError:
+            _TABLES_FRESH = False
+        else:
+            try:
+                with open(GRAMMAR_PATH, "rb") as f:
+                    digest = _sha256_hex(f.read())
+            except OSError:
+                digest = None  # no grammar to compare with: trust the tables
+            _TABLES_FRESH = digest in (None, _tables.GRAMMAR_SHA256)
+    return _table_path() if _TABLES_FRESH else None
+
+
+class _LarkPostLex:
+    """The postlexer as Lark sees it: Lark's tokens become ours, then `_TypeNames` runs, so
+    the builder and the error wording see the same tokens on both paths."""
+
+    always_accept = _TypeNames.always_accept
+
+    def process(self, stream):
+        return _POSTLEX.process(
+            Token(t.type, t.value, t.start_pos, t.end_pos) for t in stream)
+
 
 _LARK_OPTIONS = dict(parser="lalr", lexer="contextual", maybe_placeholders=True,
                      propagate_positions=False)
 
 
-def _cache_dir() -> Path:
+def _cache_dir() -> str:
     env = os.environ.get("HLSLC_CACHE_DIR")
     if env:
-        return Path(env)
+        return env
     base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "hlslc"
+    return os.path.join(base, "hlslc")
 
 
-def _cache_path(grammar: str) -> Path:
+def _cache_path(grammar: str) -> str:
+    import lark
+
     key = "\0".join((grammar, lark.__version__, sys.version.split()[0], repr(_LARK_OPTIONS)))
-    digest = hashlib.sha256(key.encode("utf-8")).hexdigest()[:20]
-    return _cache_dir() / f"grammar-{digest}.lark"
+    digest = _sha256_hex(key.encode("utf-8"))[:20]
+    return os.path.join(_cache_dir(), f"grammar-{digest}.lark")
 
 
-def build_lark(use_cache: bool = True, **extra) -> Lark:
-    """Compile grammar.lark with our postlexer and builder attached.  With `use_cache`, Lark
-    keeps the analysed tables in the user cache dir (keyed by a hash of the grammar, the
-    options and the Lark version; a stale or torn file is rebuilt).  `extra` options (tests
-    pass debug=True) turn the cache off."""
-    grammar = GRAMMAR_PATH.read_text(encoding="utf-8")
+def build_lark(use_cache: bool = True, **extra):
+    """Compile grammar.lark with Lark, our postlexer and builder attached (the Lark path;
+    gen_tables and the tests use it too).  With `use_cache`, Lark keeps the analysed tables
+    in the user cache dir (keyed by a hash of the grammar, the options and the Lark version;
+    a stale or torn file is rebuilt).  `extra` options (tests pass debug=True) turn the cache
+    off."""
+    from lark import Lark
+
+    with open(GRAMMAR_PATH, encoding="utf-8") as f:
+        grammar = f.read()
     cache: str | bool = False
     if use_cache and not extra:
         path = _cache_path(grammar)
         try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            cache = str(path)
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            cache = path
         except OSError:
             pass  # no writable cache dir: every process analyses the grammar (slower start)
-    return Lark(grammar, transformer=_BUILDER, postlex=_POSTLEX, cache=cache,
+    return Lark(grammar, transformer=_BUILDER, postlex=_LarkPostLex(), cache=cache,
                 **_LARK_OPTIONS, **extra)
 
 
-def _get_lark() -> Lark:
+def _get_lark():
     global _LARK
     if _LARK is None:
         _LARK = build_lark()
@@ -637,18 +720,40 @@ def _get_lark() -> Lark:
 
 def parse(text: str, origin: OriginMap, diags: Diagnostics) -> ast.TranslationUnit:
     """Parse preprocessed `text`; spans come from `origin`.  Raises CompileError on error."""
-    return parse_with(_get_lark(), text, origin, diags)
+    tables = _fresh_tables() if os.environ.get("HLSLC_PARSER") != "lark" else None
+    if tables is None:
+        return parse_with(_get_lark(), text, origin, diags)
+    return _run(text, origin, diags, tables, None)
 
 
-def parse_with(parser: Lark, text: str, origin: OriginMap,
+def parse_with(parser, text: str, origin: OriginMap,
                diags: Diagnostics) -> ast.TranslationUnit:
-    """`parse` with a given Lark object from `build_lark` (tests use it on fresh builds)."""
+    """`parse` on the Lark path with a given Lark object from `build_lark` (tests use it on
+    fresh builds)."""
+    return _run(text, origin, diags, None, parser)
+
+
+def parse_tables(text: str, origin: OriginMap,
+                 diags: Diagnostics) -> ast.TranslationUnit:
+    """`parse` on the table path, even if the tables are stale (tests compare the paths)."""
+    return _run(text, origin, diags, _table_path(), None)
+
+
+def _run(text: str, origin: OriginMap, diags: Diagnostics, tables: _Tables | None,
+         lark_parser) -> ast.TranslationUnit:
     state = _State(text, origin, diags)
-    with _LOCK:  # the postlexer and builder are shared by the one Lark object
+    with _LOCK:  # the postlexer and builder are shared by every parse
         _POSTLEX.state = state
         _BUILDER.state = state
         try:
-            tree = parser.parse(text)
+            if tables is not None:
+                state.literals = tables.literals
+                stack: list[int] = []
+                tokens = _POSTLEX.process(tables.lexer.lex(text, stack))
+                tree = tables.parser.parse(tokens, stack)
+            else:
+                state.literals = _lark_literals(lark_parser)
+                tree = _lark_parse(lark_parser, text)
         except _TooDeep as exc:
             raise diags.fatal(f"nesting too deep (limit {NESTING_LIMIT})",
                               _span_at(state, exc.start, exc.length)) from None
@@ -662,6 +767,28 @@ def parse_with(parser: Lark, text: str, origin: OriginMap,
             _BUILDER.state = None
     diags.check()
     return tree
+
+
+def _lark_parse(lark_parser, text: str):
+    """Lark's parse, with its syntax errors turned into ours (same fields either path)."""
+    from lark import exceptions
+
+    try:
+        return lark_parser.parse(text)
+    except exceptions.UnexpectedCharacters as exc:
+        raise UnexpectedCharacters(exc.pos_in_stream) from None
+    except exceptions.UnexpectedToken as exc:
+        raise UnexpectedToken(exc.token, frozenset(exc.expected or ())) from None
+
+
+def _lark_literals(lark_parser) -> dict[str, str]:
+    """The text of each string terminal, as this Lark object compiled them (kept on it)."""
+    literals = getattr(lark_parser, "_hlslc_literals", None)
+    if literals is None:
+        literals = {t.name: t.pattern.value for t in lark_parser.terminals
+                    if t.pattern.type == "str"}
+        lark_parser._hlslc_literals = literals
+    return literals
 
 
 def _span_at(state: _State, offset: int, length: int = 1) -> Span | None:
@@ -685,17 +812,10 @@ _EXPR_START = frozenset(("INT", "FLOAT", "LPAR"))
 _STMT_BOUNDARY = frozenset(("RPAR", "SEMI", "LBRACE", "RBRACE", "ELSE", "DO"))
 
 
-_LITERALS: dict[str, str] = {}  # terminal name -> its text, for string terminals
-
-
-def _spell(term: str) -> str:
+def _spell(term: str, literals: dict[str, str]) -> str:
     if term in _SPELLING:
         return _SPELLING[term]
-    if not _LITERALS and _LARK is not None:
-        for t in _LARK.terminals:
-            if t.pattern.type == "str":
-                _LITERALS[t.name] = t.pattern.value
-    text = _LITERALS.get(term)
+    text = literals.get(term)  # a string terminal's text
     return f"'{text}'" if text else ""
 
 
@@ -723,12 +843,13 @@ def _describe(tok: Token) -> str:
 def _syntax_error(state: _State, exc: UnexpectedInput) -> CompileError:
     diags = state.diags
     if isinstance(exc, UnexpectedCharacters):
-        ch = state.text[exc.pos_in_stream] if exc.pos_in_stream < len(state.text) else ""
+        pos = exc.pos
+        ch = state.text[pos] if pos < len(state.text) else ""
         shown = f"'{ch}'" if ch.isprintable() and ch not in " '" else f"U+{ord(ch or chr(0)):04X}"
-        return diags.fatal(f"unexpected character {shown}", _span_at(state, exc.pos_in_stream))
+        return diags.fatal(f"unexpected character {shown}", _span_at(state, pos))
     assert isinstance(exc, UnexpectedToken)
     tok = exc.token
-    expected = set(exc.expected or ())
+    expected = set(exc.expected)
     # The token before the bad one (the bad one went through the postlexer unless the
     # contextual lexer rejected it first).
     prev = state.before if tok is state.last else state.last
@@ -806,11 +927,14 @@ def _syntax_error(state: _State, exc: UnexpectedInput) -> CompileError:
         return diags.fatal(f"expected identifier, found {_describe(tok)}", tok_span)
     if _EXPR_START <= expected:
         return diags.fatal(f"expected expression, found {_describe(tok)}", tok_span)
-    spelled = sorted({s for s in (_spell(t) for t in expected) if s})
+    spelled = sorted({s for s in (_spell(t, state.literals) for t in expected) if s})
     if 1 <= len(spelled) <= 3:
         alts = spelled[0] if len(spelled) == 1 else ", ".join(spelled[:-1]) + " or " + spelled[-1]
         return diags.fatal(f"expected {alts}, found {_describe(tok)}", tok_span)
     return diags.fatal(f"unexpected {_describe(tok)}", tok_span)
 
 
-__all__ = ["BUILTIN_TYPES", "NESTING_LIMIT", "RESOURCE_TYPES", "build_lark", "parse", "parse_with"]
+__all__ = [
+    "BUILTIN_TYPES", "NESTING_LIMIT", "RESOURCE_TYPES", "build_lark", "parse", "parse_tables",
+    "parse_with",
+]

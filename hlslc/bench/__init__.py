@@ -21,6 +21,7 @@ BENCHMARKS = {
     "frontend": "hlslc.bench.frontend",
     "numpy": "hlslc.bench.numpy_bench",
     "gl": "hlslc.bench.gl_bench",
+    "figures": "hlslc.bench.figures",
 }
 
 REPO_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))

@@ -3,66 +3,26 @@
 //
 // The vertex shader carries world-space position and normal to the pixel shader, which
 // re-normalizes the interpolated normal and evaluates the whole lighting model per pixel.
-// Normals are transformed by the world matrix itself, which is only correct for rotations,
-// translations and uniform scaling (NormalTransform.hlsl uses the inverse transpose).
 // Matrices are row-vector style: mul(v, M).
+//
+// Knob: INVERSE_TRANSPOSE_NORMALS  0 (the default): normals are transformed by the world
+//     matrix itself, which is only correct for rotations, translations and uniform scaling;
+//     1: by gWorldInvTranspose, an extra cbPerObject member (NormalTransform.hlsl).
 //=============================================================================
 
-// Defaults for the number of lights (override with -D).
-#ifndef NUM_DIR_LIGHTS
-    #define NUM_DIR_LIGHTS 3
+#ifndef INVERSE_TRANSPOSE_NORMALS
+    #define INVERSE_TRANSPOSE_NORMALS 0
 #endif
-
-#ifndef NUM_POINT_LIGHTS
-    #define NUM_POINT_LIGHTS 0
-#endif
-
-#ifndef NUM_SPOT_LIGHTS
-    #define NUM_SPOT_LIGHTS 0
-#endif
-
-#include "LightingUtil.hlsl"
 
 cbuffer cbPerObject : register(b0)
 {
     float4x4 gWorld;
+#if INVERSE_TRANSPOSE_NORMALS
+    float4x4 gWorldInvTranspose;
+#endif
 };
 
-cbuffer cbMaterial : register(b1)
-{
-    float4 gDiffuseAlbedo;
-    float3 gFresnelR0;
-    float gRoughness;
-    float4x4 gMatTransform;
-};
-
-cbuffer cbPass : register(b2)
-{
-    float4x4 gView;
-    float4x4 gInvView;
-    float4x4 gProj;
-    float4x4 gInvProj;
-    float4x4 gViewProj;
-    float4x4 gInvViewProj;
-    float3 gEyePosW;
-    float cbPerObjectPad1;
-    float2 gRenderTargetSize;
-    float2 gInvRenderTargetSize;
-    float gNearZ;
-    float gFarZ;
-    float gTotalTime;
-    float gDeltaTime;
-    float4 gAmbientLight;
-
-    // [0, NUM_DIR_LIGHTS) directional, then NUM_POINT_LIGHTS point, then NUM_SPOT_LIGHTS spot.
-    Light gLights[MaxLights];
-};
-
-struct VertexIn
-{
-    float3 PosL    : POSITION;
-    float3 NormalL : NORMAL;
-};
+#include "Common.hlsli"
 
 struct VertexOut
 {
@@ -78,8 +38,13 @@ VertexOut VS(VertexIn vin)
     float4 posW = mul(float4(vin.PosL, 1.0f), gWorld);
     vout.PosW = posW.xyz;
 
+#if INVERSE_TRANSPOSE_NORMALS
+    // The inverse transpose keeps the normal perpendicular to the transformed surface.
+    vout.NormalW = mul(vin.NormalL, (float3x3)gWorldInvTranspose);
+#else
     // Assumes uniform scaling; otherwise the inverse transpose of gWorld is needed.
     vout.NormalW = mul(vin.NormalL, (float3x3)gWorld);
+#endif
 
     vout.PosH = mul(posW, gViewProj);
 

@@ -7,60 +7,12 @@
 // Same cbuffers, lights and model as Default.hlsl, so the two can be compared directly.
 //=============================================================================
 
-#ifndef NUM_DIR_LIGHTS
-    #define NUM_DIR_LIGHTS 3
-#endif
-
-#ifndef NUM_POINT_LIGHTS
-    #define NUM_POINT_LIGHTS 0
-#endif
-
-#ifndef NUM_SPOT_LIGHTS
-    #define NUM_SPOT_LIGHTS 0
-#endif
-
-#include "LightingUtil.hlsl"
-
 cbuffer cbPerObject : register(b0)
 {
     float4x4 gWorld;
 };
 
-cbuffer cbMaterial : register(b1)
-{
-    float4 gDiffuseAlbedo;
-    float3 gFresnelR0;
-    float gRoughness;
-    float4x4 gMatTransform;
-};
-
-cbuffer cbPass : register(b2)
-{
-    float4x4 gView;
-    float4x4 gInvView;
-    float4x4 gProj;
-    float4x4 gInvProj;
-    float4x4 gViewProj;
-    float4x4 gInvViewProj;
-    float3 gEyePosW;
-    float cbPerObjectPad1;
-    float2 gRenderTargetSize;
-    float2 gInvRenderTargetSize;
-    float gNearZ;
-    float gFarZ;
-    float gTotalTime;
-    float gDeltaTime;
-    float4 gAmbientLight;
-
-    // [0, NUM_DIR_LIGHTS) directional, then NUM_POINT_LIGHTS point, then NUM_SPOT_LIGHTS spot.
-    Light gLights[MaxLights];
-};
-
-struct VertexIn
-{
-    float3 PosL    : POSITION;
-    float3 NormalL : NORMAL;
-};
+#include "Common.hlsli"
 
 struct VertexOut
 {

@@ -2,6 +2,7 @@
 
 - `LightingUtil.hlsl` -- Light/Material, attenuation, Schlick and exact Fresnel, Blinn-Phong,
   directional/point/spot lights, ComputeLighting (light counts set by NUM_*_LIGHTS).
+- `Common.hlsli` -- what the shaders share: cbMaterial, cbPass (16 lights), VertexIn.
 - `Default.hlsl` -- per-pixel lighting (VS/PS), normals by the world matrix (uniform scale).
 - `NormalTransform.hlsl` -- the same with normals by the inverse transpose.
 - `PerVertex.hlsl` -- per-vertex (Gouraud) lighting.

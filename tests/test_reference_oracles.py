@@ -580,7 +580,7 @@ def test_glslang_accepts_every_entry_point(shader, defines, tmp_path):
 
 def test_glslang_rejects_a_broken_copy(tmp_path):
     # The check above means something: the same file with one undefined name fails.
-    for name in ("LightingUtil.hlsl", "Default.hlsl"):
+    for name in ("LightingUtil.hlsl", "Common.hlsli", "Default.hlsl"):
         (tmp_path / name).write_text((REFERENCE_DIR / name).read_text())
     util = tmp_path / "LightingUtil.hlsl"
     util.write_text(util.read_text().replace("lightStrength *= att;", "lightStrength *= attt;"))

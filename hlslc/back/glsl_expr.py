@@ -1,0 +1,557 @@
+"""The GLSL expression writer: IR types and pure expressions -> GLSL text.
+
+Stage: part of the GLSL backend (`hlslc.back.glsl`, whose docstring lists the conventions).
+`ExprWriter` holds the name tables and turns one typed, pure IR expression into GLSL text with
+its precedence, so operands are parenthesized only where GLSL needs it.  This is where the
+HLSL-to-GLSL differences inside an expression are lowered:
+
+* Matrices: HLSL `floatRxC` M is held as GLSL `matRxC` G = transpose(M), so `M[i]` is
+  `G[i]`, `M._mRC` is `G[R][C]` and `mul(a, b)` with no 1-sized dimension is `b * a`; a matrix
+  with one row or column is the vector (or scalar) of its components (`is_flat_matrix`).
+* Component-wise matrix `*` is `matrixCompMult`, component-wise intrinsics on matrices run
+  column by column in a helper, and vector comparisons are `lessThan` & co.
+* Uniform reads become calls of cbuffer accessors (`u_f(i)`, defined once per access path)
+  that decode the `uvec4` registers (`glsl_cbuffer`).
+* Intrinsics come from the intrinsic table's GLSL column; `hlsl_*` helpers (`glsl_helpers`)
+  cover where a GLSL built-in differs, each defined once per argument type.
+
+Invariants: the driver names every struct, field, global and uniform before the first
+expression is written, and locals are named on first use within a function (`_local`);
+literals are spelled so that GLSL reads back exactly the float32 (or double) the HLSL denotes;
+what GLSL cannot express is reported through `error` (a `CompileError` at the end, with the
+HLSL span) and written as `0` so the writer can go on and report everything at once.
+"""
+
+from __future__ import annotations
+
+import math
+import struct as _struct
+
+from hlslc.back.glsl_cbuffer import CBufferReader, Offset
+from hlslc.back.glsl_helpers import Helpers, define_for, zero_literal
+from hlslc.back.glsl_names import Namer
+from hlslc.diagnostics import Diagnostics
+from hlslc.ir import nodes as ir
+from hlslc.ir.intrinsics import INTRINSICS
+from hlslc.ir.types import Array, Matrix, Scalar, ScalarKind, Struct, Type, Vector, Void, scalar_of
+from hlslc.layout import BufferLayout, TypeLayout
+
+_COMP = "xyzw"
+_ATOM = 16  # precedence of primary and postfix expressions
+_PREC = {
+    "*": 14, "/": 14, "%": 14, "+": 13, "-": 13, "<<": 12, ">>": 12,
+    "<": 11, "<=": 11, ">": 11, ">=": 11, "==": 10, "!=": 10,
+    "&": 9, "^": 8, "|": 7, "&&": 6, "||": 4,
+}
+_VEC_CMP = {"<": "lessThan", "<=": "lessThanEqual", ">": "greaterThan",
+            ">=": "greaterThanEqual", "==": "equal", "!=": "notEqual"}
+
+
+def is_flat_matrix(t: Type) -> bool:
+    """A matrix with one row or column: held as a GLSL vector or scalar."""
+    return isinstance(t, Matrix) and (t.rows == 1 or t.cols == 1)
+
+
+class ExprWriter:
+    """Name tables, GLSL types and expressions; `hlslc.back.glsl.GlslWriter` adds the rest."""
+
+    def __init__(self) -> None:
+        self.diags = Diagnostics()
+        self.renames: dict[str, str] = {}
+        self.globals = Namer(renames=self.renames)
+        self.helpers = Helpers()
+        self.struct_names: dict[str, str] = {}
+        self.field_names: dict[tuple[str, str], str] = {}
+        self.var_names: dict[ir.Var, str] = {}
+        self.accessors: dict[tuple, tuple[str, str]] = {}  # path key -> (name, definition)
+        self.readers: dict[str, tuple[CBufferReader, BufferLayout, dict[str, int]]] = {}
+        self.declared: set[ir.Var] = set()
+        self.fn_namer: Namer | None = None
+        self._acc_names: dict[str, str] = {}
+
+    def error(self, msg: str, span) -> str:
+        self.diags.error(f"GLSL backend: {msg}", span)
+        return "0"
+
+    # --- types -------------------------------------------------------------------------------
+
+    def type_name(self, t: Type, span=None) -> str:
+        if isinstance(t, Void):
+            return "void"
+        if isinstance(t, Scalar):
+            return _SCALAR[t.kind]
+        if isinstance(t, Vector):
+            if t.size == 1:
+                return _SCALAR[t.scalar.kind]
+            return f"{_VPREFIX[t.scalar.kind]}vec{t.size}"
+        if isinstance(t, Matrix):
+            kind = t.scalar.kind
+            if is_flat_matrix(t):
+                n = t.rows * t.cols
+                return _SCALAR[kind] if n == 1 else f"{_VPREFIX[kind]}vec{n}"
+            if kind not in (ScalarKind.FLOAT, ScalarKind.HALF, ScalarKind.DOUBLE):
+                self.error(f"'{t}' matrices have no GLSL equivalent (only float and double "
+                           "matrices do)", span)
+                return "mat4"
+            p = "d" if kind is ScalarKind.DOUBLE else ""
+            return f"{p}mat{t.rows}" if t.rows == t.cols else f"{p}mat{t.rows}x{t.cols}"
+        if isinstance(t, Array):
+            base, dims = t, []
+            while isinstance(base, Array):
+                dims.append(base.length)
+                base = base.element
+            return self.type_name(base, span) + "".join(f"[{n}]" for n in dims)
+        if isinstance(t, Struct):
+            return self.struct_names.get(t.name, t.name)
+        raise TypeError(t)
+
+    def decl(self, t: Type, name: str, span=None) -> str:
+        """`T name` or `T name[n]` for arrays."""
+        if isinstance(t, Array):
+            base, dims = t, []
+            while isinstance(base, Array):
+                dims.append(base.length)
+                base = base.element
+            return f"{self.type_name(base, span)} {name}" + "".join(f"[{n}]" for n in dims)
+        return f"{self.type_name(t, span)} {name}"
+
+    def zero(self, t: Type) -> str:
+        if isinstance(t, Scalar):
+            return zero_literal(t)
+        if isinstance(t, (Vector, Matrix)):
+            z = zero_literal(scalar_of(t))
+            g = self.type_name(t)
+            return z if g == _SCALAR[scalar_of(t).kind] else f"{g}({z})"
+        if isinstance(t, Array):
+            return f"{self.type_name(t)}({', '.join([self.zero(t.element)] * t.length)})"
+        if isinstance(t, Struct):
+            return f"{self.type_name(t)}({', '.join(self.zero(f.type) for f in t.fields)})"
+        raise TypeError(t)
+
+    # --- uniform reads -----------------------------------------------------------------------
+
+    def _uniform_path(self, e: ir.Expr):
+        """(var, steps) when `e` is a uniform read through members and array indices."""
+        steps = []
+        while True:
+            if isinstance(e, ir.Load):
+                if e.var.kind is ir.VarKind.UNIFORM:
+                    return e.var, steps[::-1]
+                return None
+            if isinstance(e, ir.Member):
+                steps.append(("m", e.name))
+                e = e.base
+            elif isinstance(e, ir.Index) and isinstance(e.base.type, Array):
+                steps.append(("i", e.index))
+                e = e.base
+            else:
+                return None
+
+    def _uniform_read(self, var: ir.Var, steps, span) -> str:
+        if var.cbuffer not in self.readers:
+            return self.error(f"uniform '{var.name}' is not in a known cbuffer", span)
+        reader, layout, offsets = self.readers[var.cbuffer]
+        member = layout.members[offsets[var.name]]
+        tl: TypeLayout = member.layout
+        off = Offset(member.offset)
+        names = [self.var_names[var]]
+        params: list[str] = []
+        args: list[str] = []
+        for kind, val in steps:
+            if kind == "m":
+                st = tl.type
+                fl = next(f for f in tl.fields if f.name == val)
+                off = off.plus(fl.offset)
+                tl = fl.layout
+                names.append(self.field_names.get((st.name, val), val))
+            else:
+                p = "ijklmn"[len(params)] if len(params) < 6 else f"i{len(params)}"
+                params.append(p)
+                off = Offset(off.const, off.terms + ((p, tl.array_stride),))
+                idx = self.expr(val)
+                if scalar_of(val.type).kind is not ScalarKind.INT:
+                    idx = f"int({idx})"
+                args.append(idx)
+                tl = tl.element
+        key = (var.cbuffer, var.name, tuple(k if k == "i" else v for k, v in steps))
+        if key not in self.accessors:
+            # `u[i].f` reads through `u_f(i)`; paths without members overload `u(...)` by
+            # their number of indices.
+            joined = "_".join(names)
+            if len(names) > 1:
+                if joined not in self._acc_names:
+                    self._acc_names[joined] = self.globals.fresh(joined, report=False)
+                joined = self._acc_names[joined]
+            ret = self.type_name(tl.type)
+            plist = ", ".join(f"int {p}" for p in params)
+            self.accessors[key] = (joined, f"{ret} {joined}({plist})\n{{\n"
+                                   f"    return {reader.read(tl, off)};\n}}\n")
+        name = self.accessors[key][0]
+        return f"{name}({', '.join(args)})"
+
+    # --- locals ------------------------------------------------------------------------------
+
+    def _local(self, v: ir.Var) -> str:
+        if v not in self.var_names or v not in self.declared:
+            self.var_names[v] = self.fn_namer.fresh(v.name)
+            self.declared.add(v)
+        return self.var_names[v]
+
+    # --- expressions -------------------------------------------------------------------------
+
+    def lvalue(self, e: ir.Expr) -> str:
+        return self.expr(e)
+
+    def expr(self, e: ir.Expr) -> str:
+        return self._e(e)[0]
+
+    def _p(self, e: ir.Expr, prec: int) -> str:
+        """`e` as an operand of an operator of precedence `prec` (parenthesized if needed)."""
+        text, p = self._e(e)
+        return text if p > prec else f"({text})"
+
+    def _e(self, e: ir.Expr) -> tuple[str, int]:
+        if isinstance(e, (ir.Member, ir.Index, ir.Load)):
+            path = self._uniform_path(e)
+            if path is not None:
+                return self._uniform_read(path[0], path[1], e.span), _ATOM
+        if isinstance(e, ir.Literal):
+            return self._literal(e)
+        if isinstance(e, ir.Load):
+            v = e.var
+            if v.kind in (ir.VarKind.LOCAL, ir.VarKind.PARAM):
+                return self._local(v), _ATOM
+            return self.var_names[v], _ATOM
+        if isinstance(e, ir.Member):
+            st = e.base.type
+            name = self.field_names.get((st.name, e.name), e.name) if isinstance(st, Struct) \
+                else e.name
+            return f"{self._p(e.base, _ATOM - 1)}.{name}", _ATOM
+        if isinstance(e, ir.Index):
+            return self._index(e)
+        if isinstance(e, ir.Swizzle):
+            return self._swizzle(e)
+        if isinstance(e, ir.Unary):
+            return self._unary(e)
+        if isinstance(e, ir.Binary):
+            return self._binary(e)
+        if isinstance(e, ir.Select):
+            return self._select(e)
+        if isinstance(e, ir.Convert):
+            return f"{self.type_name(e.type, e.span)}({self.expr(e.value)})", _ATOM
+        if isinstance(e, ir.Splat):
+            return self._splat(e)
+        if isinstance(e, ir.Truncate):
+            return self._truncate(e)
+        if isinstance(e, ir.Construct):
+            return self._construct(e)
+        if isinstance(e, ir.Intrinsic):
+            return self._intrinsic(e)
+        raise TypeError(e)
+
+    def _literal(self, e: ir.Literal) -> tuple[str, int]:
+        t = scalar_of(e.type)
+        v = e.value
+        k = t.kind
+        if k is ScalarKind.BOOL:
+            return ("true" if v else "false"), _ATOM
+        if k is ScalarKind.INT:
+            return (str(int(v)), _ATOM) if v >= 0 else (str(int(v)), 15)
+        if k is ScalarKind.UINT:
+            return f"{int(v) & 0xFFFFFFFF}u", _ATOM
+        v = float(v)
+        if k is ScalarKind.DOUBLE:
+            if math.isnan(v) or math.isinf(v):
+                bits = _struct.unpack("<Q", _struct.pack("<d", v))[0]
+                return (f"packDouble2x32(uvec2({bits & 0xFFFFFFFF}u, {bits >> 32}u))", _ATOM)
+            return _float_text(v) + "lf", (_ATOM if v >= 0 else 15)
+        if math.isnan(v) or math.isinf(v):
+            bits = _struct.unpack("<I", _struct.pack("<f", v))[0]
+            return f"uintBitsToFloat(0x{bits:08x}u)", _ATOM
+        # float32-round so the text is the float the HLSL literal denotes.
+        f32 = _struct.unpack("<f", _struct.pack("<f", v))[0] if abs(v) < 3.4e38 else v
+        return _float_text(f32, single=True), (_ATOM if f32 >= 0 else 15)
+
+    def _index(self, e: ir.Index) -> tuple[str, int]:
+        bt = e.base.type
+        base = self._p(e.base, _ATOM - 1)
+        idx_e = e.index
+        if isinstance(bt, Matrix) and is_flat_matrix(bt):
+            if bt.rows == 1:
+                return self._e(e.base)  # the only row
+            if isinstance(idx_e, ir.Literal):
+                return f"{base}.{_COMP[int(idx_e.value)]}", _ATOM
+            return f"{base}[{self.expr(idx_e)}]", _ATOM
+        if isinstance(bt, Vector) and bt.size == 1:
+            return self._e(e.base)
+        if isinstance(bt, Vector) and isinstance(idx_e, ir.Literal) and 0 <= idx_e.value < 4:
+            return f"{base}.{_COMP[int(idx_e.value)]}", _ATOM
+        return f"{base}[{self.expr(idx_e)}]", _ATOM
+
+    def _swizzle(self, e: ir.Swizzle) -> tuple[str, int]:
+        bt = e.base.type
+        n = len(e.components)
+        if isinstance(bt, Scalar) or (isinstance(bt, Vector) and bt.size == 1):
+            if n == 1:
+                return self._e(e.base)
+            return f"{self.type_name(e.type)}({self.expr(e.base)})", _ATOM
+        comps = "".join(_COMP[c] for c in e.components)
+        return f"{self._p(e.base, _ATOM - 1)}.{comps}", _ATOM
+
+    def _unary(self, e: ir.Unary) -> tuple[str, int]:
+        if e.op == "!" and isinstance(e.type, Vector) and e.type.size > 1:
+            return f"not({self.expr(e.operand)})", _ATOM
+        return f"{e.op}{self._p(e.operand, 14)}", 15
+
+    def _binary(self, e: ir.Binary) -> tuple[str, int]:
+        op = e.op
+        lt = e.lhs.type
+        kind = scalar_of(lt).kind
+        vec = isinstance(lt, Vector) and lt.size > 1 or is_flat_matrix(lt) and lt.rows * lt.cols > 1
+        mat = isinstance(lt, Matrix) and not is_flat_matrix(lt)
+        a, b = e.lhs, e.rhs
+        if op in _VEC_CMP:
+            if mat:
+                return self.error("comparison of matrices (a bool matrix) has no GLSL "
+                                  "equivalent", e.span), _ATOM
+            if vec:
+                return f"{_VEC_CMP[op]}({self.expr(a)}, {self.expr(b)})", _ATOM
+        if op in ("&&", "||") and vec:
+            return self._help("hlsl_and" if op == "&&" else "hlsl_or", [a, b], e.type), _ATOM
+        if kind is ScalarKind.BOOL and op in ("&", "|", "^"):
+            if vec:
+                name = {"&": "hlsl_and", "|": "hlsl_or"}.get(op)
+                if name:
+                    return self._help(name, [a, b], e.type), _ATOM
+                return f"notEqual({self.expr(a)}, {self.expr(b)})", _ATOM
+            op = {"&": "&&", "|": "||", "^": "!="}[op]
+        if op == "*" and mat:
+            return f"matrixCompMult({self.expr(a)}, {self.expr(b)})", _ATOM
+        if op == "%" and kind.is_float:
+            return self._help("hlsl_fmod", [a, b], e.type), _ATOM
+        if op in ("/", "%") and kind is ScalarKind.INT:
+            return self._help("hlsl_idiv" if op == "/" else "hlsl_imod", [a, b], e.type), _ATOM
+        if op in ("<<", ">>"):
+            # HLSL uses only the low 5 bits of the shift count; GLSL leaves >= 32 undefined.
+            mask = "31u" if scalar_of(b.type).kind is ScalarKind.UINT else "31"
+            rhs = b if isinstance(b, ir.Literal) and 0 <= b.value < 32 else None
+            r = self._p(b, 9) if rhs is not None else f"({self._p(b, 9)} & {mask})"
+            return f"{self._p(a, 12)} {op} {r}", 12
+        prec = _PREC[op]
+        # Left-associative: the right operand needs parentheses at equal precedence.
+        return f"{self._p(a, prec - 1)} {op} {self._p(b, prec)}", prec
+
+    def _select(self, e: ir.Select) -> tuple[str, int]:
+        ct = e.cond.type
+        if isinstance(ct, Vector) and ct.size > 1:
+            if scalar_of(e.type).kind.is_float:
+                return (f"mix({self.expr(e.false)}, {self.expr(e.true)}, {self.expr(e.cond)})",
+                        _ATOM)
+            return self._help("hlsl_select", [e.cond, e.true, e.false], e.type), _ATOM
+        if isinstance(ct, Matrix):
+            return self.error("a bool-matrix condition has no GLSL equivalent", e.span), _ATOM
+        return (f"{self._p(e.cond, 3)} ? {self._p(e.true, 3)} : {self._p(e.false, 2)}", 3)
+
+    def _splat(self, e: ir.Splat) -> tuple[str, int]:
+        t = e.type
+        g = self.type_name(t, e.span)
+        x = self.expr(e.value)
+        if isinstance(t, Matrix) and not is_flat_matrix(t):
+            # matN(x) would be a diagonal matrix: give every column explicitly.
+            col = self.type_name(Vector(t.scalar, t.cols))
+            return f"{g}({', '.join([f'{col}({x})'] * t.rows)})", _ATOM
+        if g == _SCALAR[scalar_of(t).kind]:
+            return self._e(e.value)
+        return f"{g}({x})", _ATOM
+
+    def _elem(self, text: str, t: Matrix, r: int, c: int) -> str:
+        """Component M[r][c] of a matrix whose GLSL value is `text` (an atom)."""
+        if not is_flat_matrix(t):
+            return f"{text}[{r}][{c}]"
+        n = t.rows * t.cols
+        if n == 1:
+            return text
+        return f"{text}.{_COMP[r * t.cols + c]}"
+
+    def _truncate(self, e: ir.Truncate) -> tuple[str, int]:
+        src, dst = e.value.type, e.type
+        if isinstance(src, Matrix):
+            if not is_flat_matrix(src) and not is_flat_matrix(dst):
+                return f"{self.type_name(dst)}({self.expr(e.value)})", _ATOM
+            # Through a helper so the source is evaluated once.
+            sg, dg = self.type_name(src), self.type_name(dst)
+            comps = [self._elem("m", src, r, c) for r in range(dst.rows) for c in range(dst.cols)]
+            body = f"return {dg}({', '.join(comps)});" if len(comps) > 1 else \
+                f"return {comps[0]};"
+            name = self.helpers.define(f"hlsl_truncate_{dst.rows}x{dst.cols}", dg, [(sg, "m")],
+                                       body)
+            return f"{name}({self.expr(e.value)})", _ATOM
+        n = dst.size if isinstance(dst, Vector) else 1
+        if isinstance(src, Vector) and src.size == 1:
+            return self._e(e.value)
+        return f"{self._p(e.value, _ATOM - 1)}.{_COMP[:n]}", _ATOM
+
+    def _construct(self, e: ir.Construct) -> tuple[str, int]:
+        t = e.type
+        g = self.type_name(t, e.span)
+        if isinstance(t, (Struct, Array)):
+            return f"{g}({', '.join(self.expr(a) for a in e.args)})", _ATOM
+        parts: list[str] = []
+        any_mat = any(isinstance(a.type, Matrix) and not is_flat_matrix(a.type) for a in e.args)
+        for a in e.args:
+            at = a.type
+            if isinstance(at, Matrix) and (any_mat and isinstance(t, Matrix)
+                                           and not is_flat_matrix(t)) and (
+                    len(e.args) > 1 or (at.rows, at.cols) != (t.rows, t.cols)):
+                # GLSL takes a matrix argument only alone (and then as a block copy): list
+                # its components instead, row by row.
+                x = self._p(a, _ATOM - 1)
+                parts += [self._elem(x, at, r, c) for r in range(at.rows) for c in range(at.cols)]
+            else:
+                parts.append(self.expr(a))
+        if g == _SCALAR[scalar_of(t).kind] and len(parts) == 1:
+            return parts[0], _ATOM
+        return f"{g}({', '.join(parts)})", _ATOM
+
+    # --- intrinsics --------------------------------------------------------------------------
+
+    def _help(self, name: str, args: list[ir.Expr], result: Type) -> str:
+        gl = [self.type_name(a.type) for a in args]
+        define_for(self.helpers, name, gl, [a.type for a in args], self.type_name(result),
+                   result, self.type_name)
+        return f"{name}({', '.join(self.expr(a) for a in args)})"
+
+    def _intrinsic(self, e: ir.Intrinsic) -> tuple[str, int]:
+        name = e.name
+        args = e.args
+        if name == "mul":
+            return self._mul(e)
+        if name == "transpose":
+            if is_flat_matrix(e.type):
+                return self._e(args[0])
+            return f"transpose({self.expr(args[0])})", _ATOM
+        if name == "determinant" and is_flat_matrix(args[0].type):
+            return self._e(args[0])
+        if name == "abs" and scalar_of(e.type).kind is ScalarKind.UINT:
+            return self._e(args[0])
+        if name == "dot" and scalar_of(args[0].type).kind.is_float and \
+                isinstance(args[0].type, Vector) and args[0].type.size > 1:
+            return f"dot({self.expr(args[0])}, {self.expr(args[1])})", _ATOM
+        if name in ("min", "max", "clamp") and not scalar_of(e.type).kind.is_float \
+                and not isinstance(e.type, Matrix):
+            inner = ", ".join(self.expr(a) for a in args)
+            if name == "clamp":
+                a, lo, hi = (self.expr(x) for x in args)
+                return f"min(max({a}, {lo}), {hi})", _ATOM
+            return f"{name}({inner})", _ATOM
+        d = INTRINSICS.get(name)
+        if d is None:
+            return self.error(f"intrinsic '{name}' has no GLSL translation", e.span), _ATOM
+        mats = [a for a in args if isinstance(a.type, Matrix) and not is_flat_matrix(a.type)]
+        if mats and name not in ("determinant",):
+            return self._matrix_columns(e, d.glsl), _ATOM
+        return self._apply(d.glsl, [self.expr(a) for a in args],
+                           [a.type for a in args], e.type), _ATOM
+
+    def _apply(self, template: str, texts: list[str], types: list[Type], result: Type) -> str:
+        fn = template.split("(", 1)[0]
+        if fn.startswith("hlsl_"):
+            define_for(self.helpers, fn, [self.type_name(t) for t in types], types,
+                       self.type_name(result), result, self.type_name)
+        return template.format(*texts)
+
+    def _matrix_columns(self, e: ir.Intrinsic, template: str) -> str:
+        """A component-wise intrinsic on matrices: GLSL built-ins take vectors, so apply it
+        column by column in a helper."""
+        t = e.args[0].type
+        assert isinstance(t, Matrix)
+        col = Vector(t.scalar, t.cols)
+        gl = self.type_name(t)
+        params = [(self.type_name(a.type), f"a{i}") for i, a in enumerate(e.args)]
+        rt = e.type
+        cols = []
+        for c in range(t.rows):
+            texts = [f"a{i}[{c}]" if isinstance(a.type, Matrix) else f"a{i}"
+                     for i, a in enumerate(e.args)]
+            types = [col if isinstance(a.type, Matrix) else a.type for a in e.args]
+            rcol = Vector(scalar_of(rt), t.cols)
+            cols.append(self._apply(template, texts, types, rcol))
+        fn = template.split("(", 1)[0]
+        hname = fn if fn.startswith("hlsl_") else f"hlsl_{fn}"
+        name = self.helpers.define(hname, gl if isinstance(rt, Matrix) else self.type_name(rt),
+                                   params, f"return {self.type_name(rt)}({', '.join(cols)});")
+        return f"{name}({', '.join(self.expr(a) for a in e.args)})"
+
+    def _mul(self, e: ir.Intrinsic) -> tuple[str, int]:
+        a, b = e.args
+        at, bt = a.type, b.type
+        if isinstance(at, Scalar) or isinstance(bt, Scalar):
+            if isinstance(at, Scalar) and isinstance(bt, Scalar):
+                return f"{self._p(a, 13)} * {self._p(b, 14)}", 14
+            return f"{self._p(a, 13)} * {self._p(b, 14)}", 14
+        if isinstance(at, Vector) and isinstance(bt, Vector):
+            return self._intrinsic(ir.Intrinsic("dot", (a, b), e.type, e.span))
+        flat = is_flat_matrix(at) or is_flat_matrix(bt) or \
+            (isinstance(at, Vector) and at.size == 1) or (isinstance(bt, Vector) and bt.size == 1)
+        if not flat:
+            # With GLSL holding every HLSL matrix transposed, mul(a, b) is b * a.
+            return f"{self._p(b, 13)} * {self._p(a, 14)}", 14
+        # Shapes with a 1: spell the products out in a helper, row by column.
+        am = _as_matrix(at, left=True)
+        bm = _as_matrix(bt, left=False)
+        ag, bg, rg = self.type_name(at), self.type_name(bt), self.type_name(e.type)
+        R, K, C = am.rows, am.cols, bm.cols
+
+        def elem(name, t, mt, r, c):
+            if isinstance(t, Vector):
+                return name if t.size == 1 else f"{name}.{_COMP[r if mt.cols == 1 else c]}"
+            return self._elem(name, t, r, c)
+
+        comps = []
+        for r in range(R):
+            for c in range(C):
+                comps.append(" + ".join(f"{elem('a', at, am, r, k)} * {elem('b', bt, bm, k, c)}"
+                                        for k in range(K)))
+        body = f"return {rg}({', '.join(comps)});" if len(comps) > 1 else f"return {comps[0]};"
+        hname = f"hlsl_mul_{R}x{K}_{K}x{C}"
+        name = self.helpers.define(hname, rg, [(ag, "a"), (bg, "b")], body)
+        return f"{name}({self.expr(a)}, {self.expr(b)})", _ATOM
+
+
+def _as_matrix(t: Type, left: bool) -> Matrix:
+    """The matrix shape a mul operand acts as: a left vector is a row, a right one a column."""
+    if isinstance(t, Matrix):
+        return t
+    n = t.size if isinstance(t, Vector) else 1
+    s = scalar_of(t)
+    return Matrix(s, 1, n) if left else Matrix(s, n, 1)
+
+
+def _float_text(v: float, single: bool = False) -> str:
+    if single:
+        # Shortest text that reads back as this float32.
+        v = _struct.unpack("<f", _struct.pack("<f", v))[0]
+        for digits in range(6, 18):
+            text = f"{v:.{digits}g}"
+            if _struct.unpack("<f", _struct.pack("<f", float(text)))[0] == v:
+                break
+    else:
+        text = repr(v)
+    if "e" in text or "E" in text:
+        mant, _, exp = text.partition("e")
+        if "." not in mant:
+            mant += ".0"
+        return f"{mant}e{exp}"
+    if "." not in text and "inf" not in text and "nan" not in text:
+        text += ".0"
+    return text
+
+
+_SCALAR = {
+    ScalarKind.BOOL: "bool", ScalarKind.INT: "int", ScalarKind.UINT: "uint",
+    ScalarKind.HALF: "float", ScalarKind.FLOAT: "float", ScalarKind.DOUBLE: "double",
+}
+_VPREFIX = {
+    ScalarKind.BOOL: "b", ScalarKind.INT: "i", ScalarKind.UINT: "u",
+    ScalarKind.HALF: "", ScalarKind.FLOAT: "", ScalarKind.DOUBLE: "d",
+}

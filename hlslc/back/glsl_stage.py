@@ -1,0 +1,199 @@
+"""The GLSL stage interface: the generated `main` that feeds an entry point its inputs.
+
+Stage: part of the GLSL backend (`hlslc.back.glsl`).  An HLSL entry point stays an ordinary
+GLSL function; `write_main` writes the `void main()` around it for a vertex or pixel shader
+(the compute wrapper of `hlslc.run.gl` plays the same role for `load_function`).  It flattens
+every parameter and the return value into semantic leaves, declares one `in`/`out` variable
+per leaf, copies them into locals, calls the entry and stores its results.
+
+Invariants: varying locations are fixed by the caller's `varyings` map or else assigned in
+sorted semantic order, so a VS and a PS compiled apart agree (`GlslShader.varying_locations`);
+VS inputs take locations in parameter order; every declared interface variable is recorded in
+`GlslShader.inputs`/`outputs` (built-ins with location None); a semantic or system value GLSL
+cannot express is a `CompileError` with the HLSL span, never a silent change.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from hlslc.ir import nodes as ir
+from hlslc.ir.types import ScalarKind, Struct, Type, Vector, Void, scalar_of
+
+if TYPE_CHECKING:
+    from hlslc.back.glsl import GlslWriter
+
+
+def normalize_semantic(sem: str) -> str:
+    """D3D semantics are case-insensitive and `TEXCOORD` means `TEXCOORD0`."""
+    s = sem.upper()
+    if s == "SV_POSITION":
+        return "SV_Position"
+    if s.startswith("SV_TARGET"):
+        return "SV_Target" + (s[9:] or "0")
+    if s.startswith("SV_"):
+        return s
+    return s if s[-1:].isdigit() else s + "0"
+
+
+def numthreads(entry: ir.Signature) -> tuple[int, int, int]:
+    """A compute entry's `[numthreads(x, y, z)]`, missing dimensions 1."""
+    for at in entry.attributes:
+        if at.name.lower() == "numthreads":
+            vals = [int(x) for x in at.args] + [1, 1, 1]
+            return vals[0], vals[1], vals[2]
+    return 1, 1, 1
+
+
+def _leaves(w: GlslWriter, t: Type, sem: str | None, path: str, span):
+    """(semantic, access path suffix, type) for every stage-interface leaf of a value."""
+    if isinstance(t, Struct):
+        for f in t.fields:
+            fname = w.field_names.get((t.name, f.name), f.name)
+            yield from _leaves(w, f.type, f.semantic, f"{path}.{fname}", span)
+        return
+    if sem is None:
+        w.error(f"entry point value '{path}' has no semantic", span)
+        return
+    yield normalize_semantic(sem), path, t
+
+
+def write_main(w: GlslWriter) -> str:
+    """`void main()` for `w.m`'s entry; its in/out declarations go to `w.interface_decls`."""
+    sig = w.m.entry
+    stage = w.m.stage
+    span = sig.span
+    namer = w.globals.child()
+    ins: list = []
+    outs: list = []
+    for p in sig.params:
+        sem = p.semantic or p.var.semantic
+        leaves = list(_leaves(w, p.var.type, sem, "", p.var.span))
+        (ins if p.direction is not ir.ParamDir.OUT else outs).append((p, leaves))
+        if p.direction is ir.ParamDir.INOUT:
+            outs.append((p, leaves))
+    ret_leaves = []
+    if not isinstance(sig.return_type, Void):
+        ret_leaves = list(_leaves(w, sig.return_type, sig.return_semantic, "", span))
+
+    var_sems = sorted({s for _, lv in (ins if stage == "ps" else outs) for s, _, _ in lv}
+                      | ({s for s, _, _ in ret_leaves} if stage == "vs" else set()))
+    var_sems = [s for s in var_sems if not s.startswith("SV_")]
+    locs = dict(w.varyings) if w.varyings else {}
+    nxt = max(locs.values(), default=-1) + 1
+    for s in var_sems:
+        if s not in locs:
+            locs[s] = nxt
+            nxt += 1
+
+    decls: list[str] = []
+    body: list[str] = []
+    vs_loc = 0
+    # Stage inputs.
+    local_of: dict[ir.Param, str] = {}
+    for p, leaves in ins:
+        lname = namer.fresh(p.var.name, report=False)
+        local_of[p] = lname
+        body.append(f"    {w.decl(p.var.type, lname)};")
+        for sem, path, t in leaves:
+            g = w.type_name(t)
+            src = None
+            if stage == "vs" and not sem.startswith("SV_"):
+                vname = namer.fresh(f"{p.var.name}{path}".replace(".", "_"), report=False)
+                decls.append(f"layout(location = {vs_loc}) in {g} {vname};")
+                w.shader.inputs.append((sem, vs_loc, vname, g))
+                vs_loc += 1
+                src = vname
+            elif stage == "ps" and not sem.startswith("SV_"):
+                vname = f"v_{sem}"
+                flat = "flat " if not scalar_of(t).kind.is_float else ""
+                decls.append(f"layout(location = {locs[sem]}) {flat}in {g} {vname};")
+                w.shader.inputs.append((sem, locs[sem], vname, g))
+                src = vname
+            else:
+                src = _builtin_input(w, sem, t, span)
+                w.shader.inputs.append((sem, None, src, g))
+            body.append(f"    {lname}{path} = {src};")
+    # Call.
+    args = []
+    for p in sig.params:
+        if p in local_of:
+            args.append(local_of[p])
+        else:
+            lname = namer.fresh(p.var.name, report=False)
+            local_of[p] = lname
+            body.append(f"    {w.decl(p.var.type, lname)};")
+            args.append(lname)
+    call = f"{w.func_names[sig]}({', '.join(args)})"
+    if ret_leaves:
+        rname = namer.fresh("result", report=False)
+        body.append(f"    {w.decl(sig.return_type, rname)} = {call};")
+        outs.append((None, ret_leaves))
+    else:
+        body.append(f"    {call};")
+    # Stage outputs.
+    for p, leaves in outs:
+        base = rname if p is None else local_of[p]
+        for sem, path, t in leaves:
+            g = w.type_name(t)
+            dst = _output(w, sem, t, g, locs, decls, span)
+            val = f"{base}{path}"
+            if sem == "SV_Position":
+                body.append(f"    gl_Position = {val};")
+                if w.remap_depth:
+                    body.append("    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;")
+            elif dst:
+                body.append(f"    {dst} = {val};")
+    w.interface_decls += decls
+    return "\n".join(["void main()", "{"] + body + ["}"]) + "\n"
+
+
+def _builtin_input(w: GlslWriter, sem: str, t: Type, span) -> str:
+    """The GLSL built-in a system-value input reads, converted to the parameter's type."""
+    stage = w.m.stage
+    g = w.type_name(t)
+    n = t.size if isinstance(t, Vector) else 1
+    table = {
+        ("vs", "SV_VERTEXID"): ("uint(gl_VertexID)", 1),
+        ("vs", "SV_INSTANCEID"): ("uint(gl_InstanceID)", 1),
+        ("ps", "SV_Position"): ("vec4(gl_FragCoord.xyz, 1.0 / gl_FragCoord.w)", 4),
+        ("ps", "SV_ISFRONTFACE"): ("gl_FrontFacing", 1),
+        ("cs", "SV_DISPATCHTHREADID"): ("gl_GlobalInvocationID", 3),
+        ("cs", "SV_GROUPID"): ("gl_WorkGroupID", 3),
+        ("cs", "SV_GROUPTHREADID"): ("gl_LocalInvocationID", 3),
+        ("cs", "SV_GROUPINDEX"): ("gl_LocalInvocationIndex", 1),
+    }
+    hit = table.get((stage, sem))
+    if hit is None:
+        return w.error(f"system value '{sem}' is not supported as a {stage} input", span)
+    src, m = hit
+    if n < m:
+        src = f"{src}.{'xyzw'[:n]}"
+    return f"{g}({src})" if not src.startswith(g + "(") else src
+
+
+def _output(w: GlslWriter, sem: str, t: Type, g: str, locs, decls, span) -> str | None:
+    """Declares (in `decls`) and records the output variable for one leaf; its name, or None
+    for `SV_Position`, which `write_main` stores into `gl_Position` itself."""
+    stage = w.m.stage
+    if sem == "SV_Position" and stage == "vs":
+        w.shader.outputs.append((sem, None, "gl_Position", g))
+        return None
+    if stage == "vs" and not sem.startswith("SV_"):
+        if scalar_of(t).kind is ScalarKind.BOOL:
+            return w.error(f"bool varying '{sem}' has no GLSL equivalent", span)
+        flat = "flat " if not scalar_of(t).kind.is_float else ""
+        name = f"v_{sem}"
+        decls.append(f"layout(location = {locs[sem]}) {flat}out {g} {name};")
+        w.shader.outputs.append((sem, locs[sem], name, g))
+        return name
+    if stage == "ps" and sem.startswith("SV_Target"):
+        n = int(sem[9:] or 0)
+        name = f"out_Target{n}"
+        decls.append(f"layout(location = {n}) out {g} {name};")
+        w.shader.outputs.append((sem, n, name, g))
+        return name
+    if stage == "ps" and sem == "SV_DEPTH":
+        w.shader.outputs.append((sem, None, "gl_FragDepth", g))
+        return "gl_FragDepth"
+    return w.error(f"'{sem}' is not supported as a {stage} output", span)

@@ -8,16 +8,69 @@ Each subcommand's work lives in its stage's module; this file only wires argumen
 
 from __future__ import annotations
 
-import argparse
-import functools
 import gc
 import os
 import sys
-from importlib import import_module
 
 from hlslc import __version__
 from hlslc.compiler import Options, stage_of_profile
 from hlslc.diagnostics import CompileError
+
+TYPE_CHECKING = False  # (not typing's: importing typing costs milliseconds)
+if TYPE_CHECKING:
+    import argparse
+
+
+def _argparse():
+    """`import argparse`, without importing gettext (and locale) until a message is shown.
+
+    argparse imports `gettext` only to translate its messages, which costs ~2 ms of every
+    process (gettext imports locale and compiles a regex).  While argparse is imported,
+    `gettext` names a stand-in whose functions translate exactly as the real module would:
+    through the real module once anything else has imported it, or when Python's default
+    message catalogue folder exists (where a translation could come from); otherwise there
+    is no catalogue to translate from and the message is its own translation.
+    """
+    if "argparse" in sys.modules or "gettext" in sys.modules:
+        import argparse
+
+        return argparse
+    stand_in = type(sys)("gettext")
+    stand_in.gettext = _gettext
+    stand_in.ngettext = _ngettext
+    sys.modules["gettext"] = stand_in
+    try:
+        import argparse
+    finally:
+        if sys.modules.get("gettext") is stand_in:
+            del sys.modules["gettext"]
+    return argparse
+
+
+_CATALOGUES: list[bool] = []  # [whether gettext's default localedir exists], once looked
+
+
+def _real_gettext():
+    if not _CATALOGUES:
+        _CATALOGUES.append(os.path.isdir(os.path.join(sys.base_prefix, "share", "locale")))
+    if _CATALOGUES[0] or "gettext" in sys.modules:
+        import gettext
+
+        return gettext
+    return None
+
+
+def _gettext(message: str) -> str:
+    real = _real_gettext()
+    return real.gettext(message) if real is not None else message
+
+
+def _ngettext(singular: str, plural: str, n: int) -> str:
+    real = _real_gettext()
+    if real is not None:
+        return real.ngettext(singular, plural, n)
+    return singular if n == 1 else plural
+
 
 BUG_REPORT = "hlslc: internal error; please report it with the input that caused it"
 
@@ -43,61 +96,123 @@ class UsageError(Exception):
 
 def _resolve(spec: str):
     mod, _, fn = spec.partition(":")
-    return getattr(import_module(mod), fn)
+    __import__(mod)  # not importlib.import_module: importing importlib costs ~0.2 ms
+    return getattr(sys.modules[mod], fn)
+
+
+# The options of `compile` and the source options it shares with `layout` and `eval`, as data
+# (flag, add_argument keywords): argparse gets them from here, and so does the fast path that
+# reads a plain `compile` command line without argparse (_plain_compile_args).
+_SOURCE_OPTIONS = (
+    ("-D", dict(dest="defines", action="append", default=[], metavar="NAME[=VALUE]")),
+    ("-U", dict(dest="undefines", action="append", default=[], metavar="NAME")),
+    ("-I", dict(dest="include_dirs", action="append", default=[], metavar="DIR")),
+    ("--allow-any-include", dict(
+        action="store_true", dest="allow_any_include",
+        help="allow #include of files outside the source tree and -I folders")),
+)
+_MAJOR_OPTIONS = (  # one of them at most
+    ("-Zpc", dict(dest="major", action="store_const", const="column",
+                  help="pack matrices column-major by default (the default)")),
+    ("-Zpr", dict(dest="major", action="store_const", const="row",
+                  help="pack matrices row-major by default")),
+)
+_COMPILE_OPTIONS = (
+    ("-E", dict(dest="entry", help="entry point function")),
+    ("-T", dict(dest="profile", help="profile: vs_5_0, ps_5_0, cs_5_0, ..._6_x")),
+    ("--target", dict(dest="target", choices=sorted(TARGETS), default="ir")),
+    ("-o", dict(dest="output", help="output file (default: stdout)")),
+    ("--glsl-version", dict(dest="glsl_version", type=int, choices=(430, 450), default=430)),
+    ("--remap-depth", dict(dest="remap_depth", action="store_true",
+                           help="GLSL: map D3D clip-space depth [0,1] to GL's [-1,1]")),
+    ("--fp", dict(dest="fp", choices=("d3d", "ieee"), default="d3d",
+                  help="NumPy: floating-point rules of the emitted code")),
+)
+
+
+def _add(p, options) -> None:
+    for flag, kwargs in options:
+        p.add_argument(flag, **kwargs)
 
 
 def _add_source_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", help="HLSL source file")
-    p.add_argument("-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]")
-    p.add_argument("-U", dest="undefines", action="append", default=[], metavar="NAME")
-    p.add_argument("-I", dest="include_dirs", action="append", default=[], metavar="DIR")
-    p.add_argument("--allow-any-include", action="store_true",
-                   help="allow #include of files outside the source tree and -I folders")
-    major = p.add_mutually_exclusive_group()
-    major.add_argument("-Zpc", dest="major", action="store_const", const="column",
-                       help="pack matrices column-major by default (the default)")
-    major.add_argument("-Zpr", dest="major", action="store_const", const="row",
-                       help="pack matrices row-major by default")
+    _add(p, _SOURCE_OPTIONS)
+    _add(p.add_mutually_exclusive_group(), _MAJOR_OPTIONS)
 
 
-class _Formatter(argparse.HelpFormatter):
-    """argparse's formatter, minus its `import shutil` (4 ms of every process) for the width."""
-
-    def __init__(self, prog: str) -> None:
-        try:
-            width = os.get_terminal_size().columns - 2
-        except OSError:
-            width = 78
-        super().__init__(prog, width=max(40, width))
-
-
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="hlslc", description="HLSL to GLSL/NumPy transpiler and conformance harness",
-        formatter_class=_Formatter)
-    parser.add_argument("--version", action="version", version=f"hlslc {__version__}")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    sub.add_parser = functools.partial(sub.add_parser, formatter_class=_Formatter)
-
-    c = sub.add_parser("compile", help="translate one entry point")
+def _compile_options(c: argparse.ArgumentParser) -> None:
     _add_source_options(c)
-    c.add_argument("-E", dest="entry", help="entry point function")
-    c.add_argument("-T", dest="profile", help="profile: vs_5_0, ps_5_0, cs_5_0, ..._6_x")
-    c.add_argument("--target", choices=sorted(TARGETS), default="ir")
-    c.add_argument("-o", dest="output", help="output file (default: stdout)")
-    c.add_argument("--glsl-version", type=int, choices=(430, 450), default=430)
-    c.add_argument("--remap-depth", action="store_true",
-                   help="GLSL: map D3D clip-space depth [0,1] to GL's [-1,1]")
-    c.add_argument("--fp", choices=("d3d", "ieee"), default="d3d",
-                   help="NumPy: floating-point rules of the emitted code")
+    _add(c, _COMPILE_OPTIONS)
 
-    lay = sub.add_parser("layout", help="reflect cbuffer layouts")
+
+def _plain_compile_args(argv: list[str]):
+    """What argparse would make of `argv` when it is a plain `compile` command line -- the
+    command, one file, and options of _SOURCE_OPTIONS, _MAJOR_OPTIONS and _COMPILE_OPTIONS
+    spelled out in full, each value a separate argument not starting with '-' and valid --,
+    read without argparse (importing it and building the parser cost ~2 ms of every
+    compile).  None for anything else (help, errors, abbreviations, `--opt=value`, `-DX`,
+    `--`, ...): argparse reads those."""
+    if not argv or argv[0] != "compile":
+        return None
+    options = {flag: kwargs for flag, kwargs in
+               _SOURCE_OPTIONS + _MAJOR_OPTIONS + _COMPILE_OPTIONS}
+    values: dict[str, object] = {"command": "compile", "file": None}
+    for kwargs in options.values():
+        action = kwargs.get("action")
+        default = kwargs.get("default", False if action == "store_true" else None)
+        values[kwargs["dest"]] = list(default) if action == "append" else default
+    seen: set[str] = set()
+    i, n = 1, len(argv)
+    while i < n:
+        arg = argv[i]
+        i += 1
+        kwargs = options.get(arg)
+        if kwargs is None:
+            if arg.startswith("-") or values["file"] is not None:
+                return None
+            values["file"] = arg
+            continue
+        action, dest = kwargs.get("action"), kwargs["dest"]
+        if action == "store_true":
+            values[dest] = True
+            continue
+        if action == "store_const":
+            if dest in seen:  # both of a mutually exclusive pair: argparse's error
+                return None
+            seen.add(dest)
+            values[dest] = kwargs["const"]
+            continue
+        if i == n or argv[i].startswith("-"):
+            return None
+        value: object = argv[i]
+        i += 1
+        if "type" in kwargs:
+            try:
+                value = kwargs["type"](value)
+            except ValueError:
+                return None
+        if "choices" in kwargs and value not in kwargs["choices"]:
+            return None
+        if action == "append":
+            values[dest].append(value)
+        else:
+            values[dest] = value
+    if values["file"] is None:
+        return None
+    from types import SimpleNamespace  # argparse.Namespace's stand-in: the same attributes
+
+    return SimpleNamespace(**values)
+
+
+def _layout_options(lay: argparse.ArgumentParser) -> None:
     _add_source_options(lay)
     lay.add_argument("--layout", choices=("d3d", "std140", "std430"), default="d3d")
     lay.add_argument("--json", action="store_true", help="print JSON instead of a table")
     lay.add_argument("--diagram", action="store_true", help="add a byte diagram per cbuffer")
 
-    ev = sub.add_parser("eval", help="run one function over a batch of lanes")
+
+def _eval_options(ev: argparse.ArgumentParser) -> None:
     _add_source_options(ev)
     ev.add_argument("-F", dest="function", required=True, help="function to evaluate")
     ev.add_argument("--backend", choices=("numpy", "gl"), default="numpy")
@@ -110,11 +225,62 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--repeat", type=int, default=1, metavar="K")
     ev.add_argument("--force", action="store_true", help="overwrite an existing output file")
 
-    b = sub.add_parser("bench", help="run the benchmarks and write docs/performance.md")
+
+def _bench_options(b: argparse.ArgumentParser) -> None:
     b.add_argument("which", nargs="*", help="benchmark names (default: all)")
     b.add_argument("--quick", action="store_true", help="fewer repeats and lanes")
     b.add_argument("--out", default=None, help="results folder (default: docs/)")
+
+
+# subcommand -> (its line in `hlslc --help`, the function adding its options); in COMMANDS order
+_SUBCOMMANDS = {
+    "compile": ("translate one entry point", _compile_options),
+    "layout": ("reflect cbuffer layouts", _layout_options),
+    "eval": ("run one function over a batch of lanes", _eval_options),
+    "bench": ("run the benchmarks and write docs/performance.md", _bench_options),
+}
+
+
+def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
+    """The command line's parser.  Given the arguments it will parse, only the subcommand they
+    name gets its options (the others keep their name and help line, all `hlslc --help`
+    shows): adding every option of every subcommand costs ~2 ms of each process."""
+    argparse = _argparse()
+
+    class _Formatter(argparse.HelpFormatter):
+        """argparse's formatter, minus its `import shutil` (4 ms) for the terminal width."""
+
+        def __init__(self, prog: str) -> None:
+            try:
+                width = os.get_terminal_size().columns - 2
+            except OSError:
+                width = 78
+            super().__init__(prog, width=max(40, width))
+
+    wanted = None if argv is None else _named_command(argv)
+    everything = wanted is None
+    parser = argparse.ArgumentParser(
+        prog="hlslc", description="HLSL to GLSL/NumPy transpiler and conformance harness",
+        formatter_class=_Formatter)
+    parser.add_argument("--version", action="version", version=f"hlslc {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name, (help_line, add_options) in _SUBCOMMANDS.items():
+        p = sub.add_parser(name, help=help_line, formatter_class=_Formatter)
+        if everything or name == wanted:
+            add_options(p)
     return parser
+
+
+def _named_command(argv: list[str]) -> str | None:
+    """The subcommand argparse will pick from `argv`, when that is certain: its first argument,
+    after nothing but the top level's own flags (which take no values).  None otherwise, and
+    then every subcommand gets its options."""
+    for arg in argv:
+        if arg == "-h" or (len(arg) > 2 and ("--help".startswith(arg)
+                                             or "--version".startswith(arg))):
+            continue
+        return arg if arg in _SUBCOMMANDS else None
+    return None
 
 
 def options_from_args(args: argparse.Namespace) -> Options:
@@ -164,6 +330,7 @@ def cmd_compile(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run the command line `argv` (default: the process's own, sys.argv[1:])."""
     # A command is a short-lived process that builds thousands of small acyclic objects: the
     # cycle collector would only rescan them (a few ms of every compile).  Restored on return,
     # for callers that run `main` in-process (the tests).
@@ -172,16 +339,24 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return _main(argv)
     finally:
+        if argv is None:
+            # The process's own command line: the process ends next.  Its exit would run a
+            # full collection over every object still alive (the tables, the AST, the IR:
+            # ~5 ms); frozen, they are left out of it.  Finalizers and atexit hooks still run.
+            gc.freeze()
         if was_enabled:
             gc.enable()
 
 
 def _main(argv: list[str] | None) -> int:
-    parser = build_parser()
-    try:
-        args = parser.parse_args(argv)
-    except SystemExit as exc:  # argparse: --help/--version exit 0, bad usage exits 2
-        return int(exc.code or 0)
+    if argv is None:
+        argv = sys.argv[1:]
+    args = _plain_compile_args(argv)
+    if args is None:
+        try:
+            args = build_parser(argv).parse_args(argv)
+        except SystemExit as exc:  # argparse: --help/--version exit 0, bad usage exits 2
+            return int(exc.code or 0)
     try:
         return int(_resolve(COMMANDS[args.command])(args) or 0)
     except UsageError as exc:

@@ -74,7 +74,6 @@ def preprocess(source: SourceFile, *, defines: dict[str, str | None], undefines:
 # What the comment pass must see: splices, comments, and literals (so '//' in a string stays).
 _LEX = re.compile(r"""\\\n|//(?:[^\n\\]|\\(?s:.))*|/\*|"(?:[^"\\\n]|\\(?s:.))*"?"""
                   r"""|'(?:[^'\\\n]|\\(?s:.))*'?""")
-_DIRECTIVE_AT = re.compile(r"[ \t\f\v]*#")
 _DIRECTIVE_LINE = re.compile(r"^[ \t\f\v]*#", re.M)
 _DIRECTIVE_HEAD = re.compile(r"[ \t\f\v]*#[ \t\f\v]*([A-Za-z_]\w*|\d+)?", re.A)
 _IDENT = re.compile(r"[A-Za-z_]\w*", re.A)
@@ -86,8 +85,10 @@ _TOKEN = re.compile(r"""
   | (?P<punct>\.\.\.|<<=|>>=|\#\#|->|\+\+|--|<<|>>|<=|>=|==|!=|&&|\|\||::|[-+*/%&|^]=
               |[-+*/%&|^~!=<>?:;,.()\[\]{}\#])
   | (?P<other>.)""", re.X | re.A | re.S)
-_GUARD_OPEN = re.compile(r"\s*#[ \t]*ifndef[ \t]+([A-Za-z_]\w*)[ \t]*\n", re.A)
-_COND_DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*(ifdef|ifndef|if|elif|else|endif)\b", re.M)
+# Rarely needed: compiled on first use (re keeps them), not by every process at import.
+_DIRECTIVE_AT = r"[ \t\f\v]*#"
+_GUARD_OPEN = r"\s*#[ \t]*ifndef[ \t]+([A-Za-z_]\w*)[ \t]*\n"  # re.A
+_COND_DIRECTIVE = r"^[ \t]*#[ \t]*(ifdef|ifndef|if|elif|else|endif)\b"  # re.M
 _PASTE_CHARS = frozenset("+-*/%&|^<>=!#.:")
 _EMPTY: frozenset[str] = frozenset()
 
@@ -223,7 +224,8 @@ def _clean(source: SourceFile, diags: Diagnostics) -> tuple[str, list[int] | Non
         if not newlines:
             parts.append(" " * len(body))
             length += len(body)
-        elif not _DIRECTIVE_AT.match(text, text.rfind("\n", 0, start) + 1) and tok == "/*":
+        elif tok == "/*" and not re.compile(_DIRECTIVE_AT).match(
+                text, text.rfind("\n", 0, start) + 1):
             # Outside a directive a newline is just whitespace: keep them, lines stay aligned.
             parts.append("\n".join(" " * len(s) for s in body.split("\n")))
             length += len(body)
@@ -243,11 +245,11 @@ def _clean(source: SourceFile, diags: Diagnostics) -> tuple[str, list[int] | Non
 
 
 def _guard_macro(clean: str) -> str | None:
-    m = _GUARD_OPEN.match(clean)
+    m = re.compile(_GUARD_OPEN, re.A).match(clean)
     if m is None:
         return None
     depth = 0
-    for d in _COND_DIRECTIVE.finditer(clean):
+    for d in re.compile(_COND_DIRECTIVE, re.M).finditer(clean):
         kind = d.group(1)
         if kind.startswith("if"):
             depth += 1
@@ -511,7 +513,7 @@ class _Preprocessor:
         def feed() -> list[_Tok]:
             # A call's arguments (or its '(') may be on the next lines, up to a directive.
             nonlocal end
-            if end >= len(text) or _DIRECTIVE_AT.match(text, end):
+            if end >= len(text) or re.compile(_DIRECTIVE_AT).match(text, end):
                 return []
             nl = text.find("\n", end)
             nxt = len(text) if nl < 0 else nl + 1

@@ -46,23 +46,28 @@ def field(*, default: object = _MISSING, default_factory=None, compare: bool = T
 class _RecordMeta(type):
     def __new__(mcls, name, bases, ns, eq: bool = True, frozen: bool = True):
         if "__slots__" in ns:  # an abstract base: annotations only document its subclasses
-            return super().__new__(mcls, name, bases, ns)
-        inherited: dict[str, _Field] = {}
-        for base in reversed(bases):
-            inherited.update(getattr(base, "_field_specs", {}))
-        own: dict[str, _Field] = {}
+            return type.__new__(mcls, name, bases, ns)
+        # (Every class of the AST and the IR comes through here at import: kept lean.)
+        if len(bases) == 1:
+            inherited: dict[str, _Field] = getattr(bases[0], "_field_specs", {})
+        else:
+            inherited = {}
+            for base in reversed(bases):
+                inherited.update(getattr(base, "_field_specs", {}))
+        specs = dict(inherited)  # inherited fields first; a redefined one keeps its place
+        slots = []
         for fname, ann in ns.get("__annotations__", {}).items():
             if isinstance(ann, str) and ann.startswith("ClassVar"):
                 continue
             value = ns.pop(fname, _MISSING)
-            own[fname] = value if isinstance(value, _Field) else _Field(value, True, True)
-        specs = {**inherited, **own}
-        ns["__slots__"] = tuple(f for f in own if f not in inherited)
+            if fname not in inherited:
+                slots.append(fname)
+            specs[fname] = value if isinstance(value, _Field) else _Field(value, True, True)
+        ns["__slots__"] = tuple(slots)
         ns["_field_specs"] = specs
-        ns["_fields"] = tuple(specs)
-        ns["_compared"] = tuple(f for f, s in specs.items() if s.compare)
-        ns["_shown"] = tuple(f for f, s in specs.items() if s.repr)
-        ns["__match_args__"] = tuple(specs)
+        ns["_fields"] = ns["__match_args__"] = tuple(specs)
+        ns["_compared"] = tuple([f for f, s in specs.items() if s.compare])
+        ns["_shown"] = tuple([f for f, s in specs.items() if s.repr])
         if not eq:
             ns["__eq__"] = object.__eq__
             ns["__hash__"] = object.__hash__
@@ -73,7 +78,7 @@ class _RecordMeta(type):
                 ns["__hash__"] = None  # mutable values are not hashable (as in dataclasses)
         if "__init__" not in ns:
             ns["__init__"] = _lazy_init
-        return super().__new__(mcls, name, bases, ns)
+        return type.__new__(mcls, name, bases, ns)
 
 
 class Record(metaclass=_RecordMeta):
@@ -108,7 +113,7 @@ class Record(metaclass=_RecordMeta):
 
 
 def _lazy_init(self, *args: object, **kwargs: object) -> None:
-    # The first instantiation of a record class compiles its own __init__ and installs it.
+    # The first instantiation of a record class makes its own __init__ and installs it.
     # `type(self)` may be a subclass (super().__init__ from a hand-written __init__), so find
     # the class this stub was installed on.
     for cls in type(self).__mro__:
@@ -119,33 +124,39 @@ def _lazy_init(self, *args: object, **kwargs: object) -> None:
     init(self, *args, **kwargs)
 
 
+# A record's __init__ is a template for its number of fields,
+# `def __init__(self, f0, ..): _set(self, 'f0', f0); ...`, with the parameter names and the
+# attribute-name constants of its code object replaced by the record's field names and its
+# defaults attached as __defaults__: about 2 us a class, where compiling source costs ~100 us
+# (a millisecond or more of every process).  The templates below are written out so that
+# they come compiled in the .pyc; records with more fields compile theirs once.
+_set = object.__setattr__
+_GLOBALS = {"_set": _set}
+
+
 def _make_init(cls: type) -> object:
     specs = cls._field_specs
-    if not any(spec.factory is not None for spec in specs.values()):
-        return _init_from_template(cls.__name__, tuple(specs), specs)
-    params, body, env = [], [], {"_set": object.__setattr__, "_MISSING": _MISSING}
-    for i, (fname, spec) in enumerate(specs.items()):
-        if spec.factory is not None:
-            env[f"_f{i}"] = spec.factory
-            params.append(f"{fname}=_MISSING")
-            body.append(f"    if {fname} is _MISSING:\n        {fname} = _f{i}()")
-        elif spec.default is _MISSING:
-            params.append(fname)
-        else:
-            env[f"_d{i}"] = spec.default
-            params.append(f"{fname}=_d{i}")
-        body.append(f"    _set(self, {fname!r}, {fname})")
-    src = f"def __init__(self, {', '.join(params)}):\n" + ("\n".join(body) or "    pass") + "\n"
-    exec(compile(src, f"<record {cls.__name__}>", "exec"), env)  # noqa: S102 -- our own source
-    return env["__init__"]
+    names = tuple(specs)
+    factories = tuple((f, s.factory) for f, s in specs.items() if s.factory is not None)
+    defaults = tuple(_MISSING if s.factory is not None else s.default
+                     for s in specs.values() if s.factory is not None or s.default is not _MISSING)
+    if any(specs[f].default is _MISSING and specs[f].factory is None
+           for f in names[len(names) - len(defaults):]):
+        raise TypeError(f"{cls.__name__}: a field without a default follows one with a default")
+    init = _renamed_template(cls.__name__, names, defaults)
+    if not factories:
+        return init
 
+    # A field left out gets _MISSING from the template, then a fresh value from its factory.
+    def __init__(self, *args: object, **kwargs: object) -> None:
+        init(self, *args, **kwargs)
+        for fname, factory in factories:
+            if getattr(self, fname) is _MISSING:
+                _set(self, fname, factory())
 
-# Compiling an __init__ per class costs ~70 us; renaming a compiled template costs ~2 us.  A
-# template for n fields is `def __init__(self, f0, ..): _set(self, 'f0', f0); ...`; a record's
-# __init__ is that code object with the parameter names and the attribute-name constants
-# replaced by the record's field names, and its defaults attached as __defaults__.
-_TEMPLATES: dict[int, object] = {}
-_GLOBALS = {"_set": object.__setattr__}
+    __init__.__qualname__ = f"{cls.__name__}.__init__"
+    __init__.__wrapped__ = init  # inspect.signature shows the real parameters
+    return __init__
 
 
 def _template(n: int):
@@ -160,15 +171,141 @@ def _template(n: int):
     return code
 
 
-def _init_from_template(name: str, names: tuple[str, ...], specs) -> object:
+def _renamed_template(name: str, names: tuple[str, ...], defaults: tuple) -> object:
     code = _template(len(names))
     renamed = {f"f{i}": real for i, real in enumerate(names)}
     code = code.replace(
         co_varnames=("self",) + names + code.co_varnames[len(names) + 1:],
         co_consts=tuple(renamed.get(c, c) if isinstance(c, str) else c for c in code.co_consts),
         co_name="__init__", co_qualname=f"{name}.__init__")
-    defaults = tuple(specs[f].default for f in names if specs[f].default is not _MISSING)
     return FunctionType(code, _GLOBALS, "__init__", defaults or None)
+
+
+# --- the templates (generated; keep the pattern) ---
+
+
+def _init0(self):
+    pass
+
+
+def _init1(self, f0):
+    _set(self, 'f0', f0)
+
+
+def _init2(self, f0, f1):
+    _set(self, 'f0', f0)
+    _set(self, 'f1', f1)
+
+
+def _init3(self, f0, f1, f2):
+    _set(self, 'f0', f0)
+    _set(self, 'f1', f1)
+    _set(self, 'f2', f2)
+
+
+def _init4(self, f0, f1, f2, f3):
+    _set(self, 'f0', f0)
+    _set(self, 'f1', f1)
+    _set(self, 'f2', f2)
+    _set(self, 'f3', f3)
+
+
+def _init5(self, f0, f1, f2, f3, f4):
+    _set(self, 'f0', f0)
+    _set(self, 'f1', f1)
+    _set(self, 'f2', f2)
+    _set(self, 'f3', f3)
+    _set(self, 'f4', f4)
+
+
+def _init6(self, f0, f1, f2, f3, f4, f5):
+    _set(self, 'f0', f0)
+    _set(self, 'f1', f1)
+    _set(self, 'f2', f2)
+    _set(self, 'f3', f3)
+    _set(self, 'f4', f4)
+    _set(self, 'f5', f5)
+
+
+def _init7(self, f0, f1, f2, f3, f4, f5, f6):
+    _set(self, 'f0', f0)
+    _set(self, 'f1', f1)
+    _set(self, 'f2', f2)
+    _set(self, 'f3', f3)
+    _set(self, 'f4', f4)
+    _set(self, 'f5', f5)
+    _set(self, 'f6', f6)
+
+
+def _init8(self, f0, f1, f2, f3, f4, f5, f6, f7):
+    _set(self, 'f0', f0)
+    _set(self, 'f1', f1)
+    _set(self, 'f2', f2)
+    _set(self, 'f3', f3)
+    _set(self, 'f4', f4)
+    _set(self, 'f5', f5)
+    _set(self, 'f6', f6)
+    _set(self, 'f7', f7)
+
+
+def _init9(self, f0, f1, f2, f3, f4, f5, f6, f7, f8):
+    _set(self, 'f0', f0)
+    _set(self, 'f1', f1)
+    _set(self, 'f2', f2)
+    _set(self, 'f3', f3)
+    _set(self, 'f4', f4)
+    _set(self, 'f5', f5)
+    _set(self, 'f6', f6)
+    _set(self, 'f7', f7)
+    _set(self, 'f8', f8)
+
+
+def _init10(self, f0, f1, f2, f3, f4, f5, f6, f7, f8, f9):
+    _set(self, 'f0', f0)
+    _set(self, 'f1', f1)
+    _set(self, 'f2', f2)
+    _set(self, 'f3', f3)
+    _set(self, 'f4', f4)
+    _set(self, 'f5', f5)
+    _set(self, 'f6', f6)
+    _set(self, 'f7', f7)
+    _set(self, 'f8', f8)
+    _set(self, 'f9', f9)
+
+
+def _init11(self, f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10):
+    _set(self, 'f0', f0)
+    _set(self, 'f1', f1)
+    _set(self, 'f2', f2)
+    _set(self, 'f3', f3)
+    _set(self, 'f4', f4)
+    _set(self, 'f5', f5)
+    _set(self, 'f6', f6)
+    _set(self, 'f7', f7)
+    _set(self, 'f8', f8)
+    _set(self, 'f9', f9)
+    _set(self, 'f10', f10)
+
+
+def _init12(self, f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11):
+    _set(self, 'f0', f0)
+    _set(self, 'f1', f1)
+    _set(self, 'f2', f2)
+    _set(self, 'f3', f3)
+    _set(self, 'f4', f4)
+    _set(self, 'f5', f5)
+    _set(self, 'f6', f6)
+    _set(self, 'f7', f7)
+    _set(self, 'f8', f8)
+    _set(self, 'f9', f9)
+    _set(self, 'f10', f10)
+    _set(self, 'f11', f11)
+
+
+_TEMPLATES: dict[int, object] = {
+    n: f.__code__ for n, f in enumerate((_init0, _init1, _init2, _init3, _init4, _init5, _init6,
+                                         _init7, _init8, _init9, _init10, _init11, _init12))
+}
 
 
 def fields(obj: Record | type) -> tuple[str, ...]:

@@ -9,8 +9,8 @@ every node, so nothing after the preprocessor ever sees preprocessed coordinates
 
 from __future__ import annotations
 
-import bisect
 import re
+from bisect import bisect_right
 
 from hlslc.record import Record, field
 
@@ -41,7 +41,7 @@ class SourceFile(Record, eq=False, frozen=False):
     def location(self, offset: int) -> tuple[int, int]:
         """1-based (line, column) of a character offset."""
         starts = self.line_starts()
-        i = bisect.bisect_right(starts, offset) - 1
+        i = bisect_right(starts, offset) - 1
         return i + 1, offset - starts[i] + 1
 
 
@@ -99,10 +99,17 @@ class OriginMap:
         self._segments.append(seg)
 
     def span(self, out_offset: int, length: int = 1) -> Span:
+        # The parser asks this once per AST node: Span.at_offset is inlined for plain files.
         if not self._segments:
             raise LookupError("empty origin map")
-        i = max(0, bisect.bisect_right(self._starts, out_offset) - 1)
-        seg = self._segments[i]
+        i = bisect_right(self._starts, out_offset) - 1
+        seg = self._segments[i if i > 0 else 0]
         if seg.span is not None:
             return seg.span
-        return Span.at_offset(seg.file, seg.src_start + (out_offset - seg.out_start), length)
+        file = seg.file
+        offset = seg.src_start + (out_offset - seg.out_start)
+        if type(file) is not SourceFile:  # a subclass may place offsets its own way (#line)
+            return Span.at_offset(file, offset, length)
+        starts = file._line_starts or file.line_starts()
+        line = bisect_right(starts, offset) - 1
+        return Span(file, line + 1, offset - starts[line] + 1, length if length > 1 else 1)

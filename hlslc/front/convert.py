@@ -12,8 +12,6 @@ operand through silently, so one mistake in the source produces one diagnostic.
 
 from __future__ import annotations
 
-import math
-
 from hlslc.diagnostics import Diagnostics
 from hlslc.ir import nodes as ir
 from hlslc.ir.types import (
@@ -45,6 +43,9 @@ class ErrorType(Type):
 
 ERROR_TYPE = ErrorType()
 
+# Finiteness tests without importing math (a shared library) in every compile.
+_INF = float("inf")
+
 
 def error_expr(span: Span | None) -> ir.Expr:
     return ir.Literal(ERROR_TYPE, 0, span)
@@ -61,7 +62,7 @@ def convert_value(value: bool | int | float, kind: ScalarKind) -> bool | int | f
     if kind.is_float:
         return float(value)
     if isinstance(value, float):
-        value = 0 if not math.isfinite(value) else int(value)
+        value = int(value) if -_INF < value < _INF else 0  # inf and NaN become 0
     value = int(value)
     if kind is ScalarKind.UINT:
         return value & 0xFFFFFFFF
@@ -325,9 +326,13 @@ def _fold_binary(op, a, b, kind: ScalarKind, operand_kind: ScalarKind):
                     r = abs(a) // abs(b) * (1 if (a < 0) == (b < 0) else -1)
         elif op == "%":
             if operand_kind.is_float:
-                r = math.fmod(a, b)
+                from math import fmod
+
+                r = fmod(a, b)
             else:
-                r = int(math.fmod(a, b)) if b else None
+                from math import fmod
+
+                r = int(fmod(a, b)) if b else None
         elif op == "&":
             r = a & b
         elif op == "|":

@@ -16,7 +16,6 @@ which the parser builds without a nesting limit) are walked iteratively.
 
 from __future__ import annotations
 
-import math
 import re
 
 from hlslc.front import ast
@@ -57,6 +56,8 @@ from hlslc.ir.types import (
     with_scalar,
 )
 from hlslc.source import Span
+
+_INF = float("inf")  # math.isinf without importing math (a shared library) in every compile
 
 RESOURCE_ERROR = "textures and samplers are not supported yet"
 
@@ -209,7 +210,7 @@ class ExprLowering:
     def _x_FloatLit(self, node: ast.FloatLit) -> ir.Expr:
         kind = {"h": ScalarKind.HALF, "l": ScalarKind.DOUBLE}.get(node.suffix, ScalarKind.FLOAT)
         value = float(node.value)
-        if math.isinf(value):
+        if abs(value) == _INF:
             self.diags.warning("floating-point literal is too large; it is treated as infinity",
                                node.span)
         lit = ir.Literal(scalar(kind), value, node.span)

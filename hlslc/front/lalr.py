@@ -62,12 +62,16 @@ class Parser:
                 kind = _SHAPE
             rules.append((kind, size, origin, func, include, tail, expand1))
         self.rules = tuple(rules)
+        # (state below, top state, token type) -> the top state after the pass-through
+        # reductions that token triggers there (filled as parses meet them)
+        self.chains: dict[tuple[int, int, str], int] = {}
 
     def parse(self, tokens, stack: list[int]):
         """Parse the token iterator; `stack` (empty) becomes the state stack, shared with the
         lexer, which reads its top.  Returns the start rule's value."""
         rows = self.rows
         rules = self.rules
+        chains = self.chains
         end_state = self.end_state
         stack.append(self.start_state)
         values: list = []
@@ -96,9 +100,23 @@ class Parser:
                     break
                 kind, size, origin, func, include, tail, expand1 = rules[~act]
                 if kind is _PASS:
-                    del stack[-1]
-                    push_state(rows[stack[-1]][origin])
-                    if is_end and stack[-1] == end_state:
+                    # A run of pass-through reductions only replaces the top state, so where
+                    # it ends depends on the state below, the top and the token alone.
+                    below = stack[-2]
+                    key = (below, stack[-1], ttype)
+                    top = chains.get(key)
+                    if top is None:
+                        top = rows[below][origin]
+                        while True:
+                            nxt = rows[top].get(ttype)
+                            if nxt is None or nxt >= 0 or rules[~nxt][0] is not _PASS:
+                                break
+                            if is_end and top == end_state:
+                                break
+                            top = rows[below][rules[~nxt][2]]
+                        chains[key] = top
+                    stack[-1] = top
+                    if is_end and top == end_state:
                         return values[-1]
                     continue
                 if kind is _CALL:

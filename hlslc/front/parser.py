@@ -257,6 +257,15 @@ class _Builder:
         info[id(node)] = (start, end, depth + 1)
         return node
 
+    def _leaf(self, cls, tok: Token, *fields):
+        """`_mk` for a node of one token whose fields are plain values (names, literals)."""
+        st = self.state
+        start = tok.start_pos
+        end = tok.end_pos
+        node = cls(*fields, span=st.origin.span(start, end - start))
+        st.info[id(node)] = (start, end, 1)
+        return node
+
     # -- translation unit and declarations --
 
     def start(self, children):
@@ -397,6 +406,8 @@ class _Builder:
             if a is None:
                 continue
             args.append(self._int_value(a)[0] if type(a) is Token else a)
+        if not args and (len(children) == 1 or children[-1] is None):  # a plain `float3`
+            return self._leaf(ast.TypeRef, name, name.value, ())
         last = children[-1] if children[-1] is not None else name
         return self._mk(ast.TypeRef, name, last, name.value, tuple(args))
 
@@ -538,21 +549,21 @@ class _Builder:
 
     def name(self, children):
         tok = children[0]
-        return self._mk(ast.Name, tok, tok, tok.value)
+        return self._leaf(ast.Name, tok, tok.value)
 
     def int_lit(self, children):
         tok = children[0]
         value, suffix = self._int_value(tok)
-        return self._mk(ast.IntLit, tok, tok, value, suffix, tok.value)
+        return self._leaf(ast.IntLit, tok, value, suffix, tok.value)
 
     def float_lit(self, children):
         tok = children[0]
         value, suffix = self._float_value(tok)
-        return self._mk(ast.FloatLit, tok, tok, value, suffix, tok.value)
+        return self._leaf(ast.FloatLit, tok, value, suffix, tok.value)
 
     def bool_lit(self, children):
         tok = children[0]
-        return self._mk(ast.BoolLit, tok, tok, tok.value == "true")
+        return self._leaf(ast.BoolLit, tok, tok.value == "true")
 
     # -- literal values --
 

@@ -48,6 +48,19 @@ def header(title: str) -> str:
     return f"## {title}\n\nMeasured {now} on {machine_line()}.\n"
 
 
+def as_uploaded(values):
+    """cbuffer values as a D3D application uploads them and both backends read them: `float`
+    members rounded to float32 (then held as float64, for the float64 oracles), recursively
+    through dicts (structs) and lists (arrays of structs)."""
+    import numpy as np
+
+    if isinstance(values, dict):
+        return {k: as_uploaded(v) for k, v in values.items()}
+    if isinstance(values, list):
+        return [as_uploaded(v) for v in values]
+    return np.asarray(values, dtype=np.float32).astype(np.float64)
+
+
 def cmd_bench(args: argparse.Namespace) -> int:
     names = args.which or list(BENCHMARKS)
     unknown = [n for n in names if n not in BENCHMARKS]

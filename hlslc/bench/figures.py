@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hlslc.bench import REPO_ROOT, header
+from hlslc.bench import REPO_ROOT, as_uploaded, header
 
 SHADER = os.path.join(REPO_ROOT, "reference", "Default.hlsl")
 FRESNEL_EXACT = os.path.join(REPO_ROOT, "reference", "FresnelExact.hlsl")
@@ -83,15 +83,6 @@ class Results:
     fresnel_scene_over_1_255: float  # fraction of pixels where the two differ by > 1/255
 
 
-def _round32(v):
-    """cbuffer values as the backends see them: `float` members rounded to float32."""
-    if isinstance(v, dict):
-        return {k: _round32(x) for k, x in v.items()}
-    if isinstance(v, list):
-        return [_round32(x) for x in v]
-    return np.asarray(v, dtype=np.float32).astype(np.float64)
-
-
 def _ulp_error(got: np.ndarray, ref: np.ndarray) -> np.ndarray:
     """max over RGB of |got - ref| in float32 ULPs of ref (the spacing at float32(|ref|))."""
     ulp = np.spacing(np.abs(ref[:, :3]).astype(np.float32)).astype(np.float64)
@@ -124,7 +115,7 @@ def measure(width: int, height: int) -> Results:
     nrm = gb["NormalW"][mask].astype(np.float32)
     n = len(pos)
     lanes = {"pin.PosH": np.zeros((n, 4), np.float32), "pin.PosW": pos, "pin.NormalW": nrm}
-    uniforms = _round32({**sc.cb_pass(), **sc.cb_material()})
+    uniforms = as_uploaded({**sc.cb_pass(), **sc.cb_material()})
 
     # d3d pow(0, 0) is NaN on both backends; the oracle follows suit (Shininess > 0 here, so
     # it is never reached, but the comparison stays like with like if the scene changes).

@@ -18,7 +18,7 @@ import sys
 
 import numpy as np
 
-from hlslc.bench import REPO_ROOT, header
+from hlslc.bench import REPO_ROOT, as_uploaded, header
 from hlslc.bench.timing import interleaved_medians
 
 SHADER = os.path.join(REPO_ROOT, "reference", "Default.hlsl")
@@ -56,15 +56,7 @@ def scene(num_dir: int, num_point: int, num_spot: int, seed: int = 5) -> dict:
         "gAmbientLight": np.array([0.1, 0.1, 0.12, 1.0]),
         "gLights": lights,
     }
-    return _round32(values)
-
-
-def _round32(v):
-    if isinstance(v, dict):
-        return {k: _round32(x) for k, x in v.items()}
-    if isinstance(v, list):
-        return [_round32(x) for x in v]
-    return np.asarray(v, dtype=np.float32).astype(np.float64)
+    return as_uploaded(values)
 
 
 def lanes(n: int, seed: int = 7) -> dict[str, np.ndarray]:

@@ -92,9 +92,28 @@ def emit_function_wrapper(module: ir.Module, sig: ir.Signature, main) -> GlslSha
 
 
 def emit_for_cli(module: ir.Module, args) -> str:
+    """`hlslc compile --target glsl`: the shader, with its reflection as comments after
+    `#version` (which must stay the first line)."""
     shader = emit_glsl(module, version=getattr(args, "glsl_version", 430) or 430,
                        remap_depth=bool(getattr(args, "remap_depth", False)))
-    return shader.source
+    first, _, rest = shader.source.partition("\n")
+    return "\n".join([first, *reflection_comment(shader), rest])
+
+
+def reflection_comment(shader: GlslShader) -> list[str]:
+    """The stage interface, cbuffer bindings and renames as `//` lines, for a reader of the
+    GLSL (the same facts `GlslShader` holds for programs)."""
+    lines = ["// hlslc reflection:"]
+    for direction, items in (("in", shader.inputs), ("out", shader.outputs)):
+        for semantic, location, name, type_name in items:
+            where = f"location {location}" if location is not None else "built-in"
+            lines.append(f"//   {direction:<3} {where:<11} {semantic:<14} {type_name} {name}")
+    for cbuffer, binding in shader.cbuffer_bindings.items():
+        lines.append(f"//   cbuffer {cbuffer}: binding {binding}, "
+                     f"block {shader.block_names.get(cbuffer, cbuffer)}")
+    for old, new in shader.renames.items():
+        lines.append(f"//   renamed {old} -> {new} (a GLSL reserved word or built-in)")
+    return lines
 
 
 class GlslWriter(ExprWriter):

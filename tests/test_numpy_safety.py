@@ -60,7 +60,7 @@ def check_module_names(src: str) -> None:
                              ast.Nonlocal, ast.ClassDef)):
             raise AssertionError(f"forbidden construct {type(node).__name__}")
         if isinstance(node, ast.Constant) and isinstance(node.value, str) and node is not doc:
-            assert node.value in ("d3d", "ieee", "#n", "#discard") or check_ident(node.value)
+            assert node.value in ("d3d", "ieee", "#n", "#discard", "#u") or check_ident(node.value)
 
 
 def _hostile_source() -> str:

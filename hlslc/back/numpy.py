@@ -17,6 +17,9 @@ Invariants:
 * Assignments merge with the mask only when some lane that is inactive here will read the
   variable again (it is declared outside a divergent construct that parks lanes); lanes that
   returned never read locals again, so code after `if (d > r) return 0;` runs unmasked.
+* Maximal lane-invariant expressions and lane-invariant calls are memoized per evaluator call
+  (`_FunctionWriter._memo`, the cache `g['#u']`), keyed by the identity of what they read;
+  they are evaluated where they stand, so the cache changes no value, only how often.
 * Only names from `hlslc.back.numpy_names` and numbers from `number_literal` are spliced into
   the text, so the emitted module is safe to exec whatever the HLSL identifiers are.
 * Output is deterministic: names come from source order, never from ids or sets.
@@ -78,6 +81,9 @@ class _ModuleWriter:
         self.zeros: dict[Type, str] = {}
         self.zero_lines: list[str] = []
         self.written_statics = _written_statics(module)
+        self.discarding = _discarding(module)
+        self.memo_params = _memo_params(module, self.written_statics, self.discarding)
+        self.sites = 0  # memo sites, numbered in emission order (deterministic)
 
     def write(self) -> str:
         bodies: list[str] = []
@@ -168,6 +174,67 @@ def _written_statics(module: ir.Module) -> set[int]:
     return out
 
 
+def _discarding(module: ir.Module) -> frozenset[int]:
+    """ids of the signatures of functions that may `discard` (directly or through a call):
+    such calls have an effect besides their results, so they are never memoized."""
+    by_sig = {id(f.sig): f for f in module.functions}
+    calls = {k: [st.callee for st in statements(f.body) if isinstance(st, ir.Call)]
+             for k, f in by_sig.items()}
+    out = {k for k, f in by_sig.items()
+           if any(isinstance(st, ir.Discard) for st in statements(f.body))}
+    changed = True
+    while changed:
+        changed = False
+        for k in by_sig:
+            if k not in out and any(id(c) in out for c in calls[k]):
+                out.add(k)
+                changed = True
+    return frozenset(out)
+
+
+def _memo_params(module: ir.Module, written_statics: set[int],
+                 unmemoized: frozenset[int]) -> dict[int, frozenset[int]]:
+    """Per function (id of its signature): the `in` parameters (ids of their vars) that every
+    call site in the module passes a lane-invariant value (a greatest fixpoint).
+
+    Only the memo analysis uses this: a function is emitted once and may also be the entry
+    point called with per-lane arguments, so control flow never relies on it; memoized values
+    are keyed by the identity of their inputs (`Runtime.key`), which stays correct either way."""
+    by_sig = {id(f.sig): f for f in module.functions}
+    called: set[int] = set()
+    for f in module.functions:
+        for st in statements(f.body):
+            if isinstance(st, ir.Call):
+                called.add(id(st.callee))
+    assumed = {k: frozenset(id(p.var) for p in f.sig.params if p.direction is ir.ParamDir.IN)
+               if k in called else frozenset() for k, f in by_sig.items()}
+    while True:
+        new = dict(assumed)
+        for k, f in by_sig.items():
+            base = _Uniformity(f, written_statics)
+            mu = _Uniformity(f, written_statics, assumed=assumed[k], base=base,
+                             unmemoized=unmemoized)
+            for st in statements(f.body):
+                if not isinstance(st, ir.Call) or id(st.callee) not in new:
+                    continue
+                drop = {id(p.var) for a, p in zip(st.args, st.callee.params, strict=True)
+                        if not mu.uniform(a)}
+                if drop & new[id(st.callee)]:
+                    new[id(st.callee)] = new[id(st.callee)] - drop
+        if new == assumed:
+            return assumed
+        assumed = new
+
+
+def _cheap(e: ir.Expr) -> bool:
+    """Reads that cost less than a cache lookup: names, literals, fields, constant indices."""
+    while isinstance(e, (ir.Member, ir.Index)):
+        if isinstance(e, ir.Index) and not isinstance(e.index, ir.Literal):
+            return False
+        e = e.base
+    return isinstance(e, (ir.Load, ir.Literal))
+
+
 def _root_var(e: ir.Expr) -> ir.Var | None:
     while isinstance(e, (ir.Member, ir.Index, ir.Swizzle)):
         e = e.base
@@ -184,14 +251,23 @@ class _Uniformity:
     per-lane when some assignment gives it a per-lane value, or happens inside a divergent
     `if`/loop (masks and merges make values lane-dependent there)."""
 
-    def __init__(self, fn: ir.Function | None, written_statics: set[int]) -> None:
+    def __init__(self, fn: ir.Function | None, written_statics: set[int], *,
+                 assumed: frozenset[int] = frozenset(), base: _Uniformity | None = None,
+                 unmemoized: frozenset[int] = frozenset()) -> None:
+        # `base` given: the memo analysis (see `_memo_params`).  Parameters in `assumed` (ids
+        # of their vars) are lane-invariant at every call site; which code is divergent, and
+        # which calls run unmasked, is the base analysis's decision (it is what the writer
+        # emits); a call result is invariant only when the call is memoized (not `unmemoized`).
         self.varying: set[int] = set()
         self.written_statics = written_statics
         self.loop_varying: dict[int, bool] = {}
+        self.base = base
+        self.unmemoized = unmemoized
         if fn is None:
             return
         for p in fn.sig.params:
-            self.varying.add(id(p.var))
+            if id(p.var) not in assumed or p.direction is not ir.ParamDir.IN:
+                self.varying.add(id(p.var))
         while True:
             before = len(self.varying)
             self._block(fn.body, False)
@@ -231,19 +307,24 @@ class _Uniformity:
                 self._mark(s.target)
         elif isinstance(s, ir.Call):
             ins = [a for a, p in zip(s.args, s.callee.params, strict=True)]
-            if div or not all(self.uniform(a) for a in ins) or self.written_statics:
+            judge = self.base or self
+            if div or not all(judge.uniform(a) for a in ins) or self.written_statics or \
+                    (self.base is not None and id(s.callee) in self.unmemoized):
                 self._mark(s.result)
                 for a, p in zip(s.args, s.callee.params, strict=True):
                     if p.direction is not ir.ParamDir.IN:
                         self._mark(a)
         elif isinstance(s, ir.If):
-            d = div or not self.uniform(s.cond)
+            d = div or not (self.base or self).uniform(s.cond)
             self._block(s.then, d)
             if s.orelse is not None:
                 self._block(s.orelse, d)
         elif isinstance(s, ir.Loop):
-            varying = (s.cond is not None and not self.uniform(s.cond)) or \
-                _has_divergent_exit(s.body, self)
+            if self.base is not None:
+                varying = self.base.loop_varying.get(id(s), True)
+            else:
+                varying = (s.cond is not None and not self.uniform(s.cond)) or \
+                    _has_divergent_exit(s.body, self)
             self.loop_varying[id(s)] = varying
             d = div or varying
             self._block(s.cond_prelude, d)
@@ -321,6 +402,15 @@ class _FunctionWriter:
 
     def __post_init__(self) -> None:
         self.u = _Uniformity(self.fn, self.mw.written_statics)
+        # The memo analysis: what may be computed once per evaluator call (see `_memo`).
+        self.mu = None
+        self.memo_ok = False
+        self.uses_memo = False
+        if self.fn is not None:
+            self.mu = _Uniformity(self.fn, self.mw.written_statics,
+                                  assumed=self.mw.memo_params.get(id(self.fn.sig), frozenset()),
+                                  base=self.u, unmemoized=self.mw.discarding)
+            self.memo_ok = True
 
     # -- plumbing --
 
@@ -374,6 +464,8 @@ class _FunctionWriter:
             self.emit_exit(None)
         if self.uses_rv:
             self.lines.insert(body_start, "    rv = None")
+        if self.uses_memo:
+            self.lines.insert(1, "    hc = g['#u']  # lane-invariant values of this call")
         return "\n".join(self.lines)
 
     # -- results --
@@ -492,10 +584,13 @@ class _FunctionWriter:
             if p.direction is not ir.ParamDir.OUT:
                 args.append(self.expr(a))
         # A call whose inputs are all lane-invariant computes the same for every lane: run
-        # it unmasked, so its results stay lane-invariant (one lane wide).
-        uniform = not self.mw.written_statics and all(
-            self.u.uniform(a) for a, p in zip(s.args, callee.params, strict=True)
-            if p.direction is not ir.ParamDir.OUT)
+        # it unmasked, so its results stay lane-invariant (one lane wide), and once per
+        # evaluator call.  Not a call that may discard: the lanes it retires depend on the
+        # mask, and discarding is an effect, not a result.
+        ins = [a for a, p in zip(s.args, callee.params, strict=True)
+               if p.direction is not ir.ParamDir.OUT]
+        uniform = not self.mw.written_statics and id(callee) not in self.mw.discarding and \
+            all(self.u.uniform(a) for a in ins)
         mask = "None" if uniform else self._mask_code()
         call = f"{func_name(callee.name, callee.overload)}(g, {mask}" + \
             "".join(", " + a for a in args) + ")"
@@ -503,6 +598,8 @@ class _FunctionWriter:
         outs = [(a, p) for a, p in zip(s.args, callee.params, strict=True)
                 if p.direction is not ir.ParamDir.IN]
         count = int(has_value) + len(outs)
+        if uniform and count and self.fn is not None:
+            call = self._memo_code(call, self._deps(ins))
         if count == 0:
             self.line(call)
             return
@@ -780,7 +877,55 @@ class _FunctionWriter:
     # -- expressions --
 
     def expr(self, e: ir.Expr) -> str:
+        if self.memo_ok and not _cheap(e) and self.mu.uniform(e):
+            return self._memo(e)
         return getattr(self, "e_" + type(e).__name__)(e)
+
+    # -- lane-invariant values, once per evaluator call --
+
+    def _deps(self, roots) -> list[str]:
+        """The locals and parameters the expressions `roots` read (source order, once each):
+        with the uniforms and constants, which are fixed for the call, they determine the
+        value."""
+        seen: dict[int, str] = {}
+        for r in roots:
+            for x in nodes(r):
+                if isinstance(x, ir.Load) and x.var.kind in (ir.VarKind.LOCAL,
+                                                             ir.VarKind.PARAM):
+                    if id(x.var) not in seen:
+                        seen[id(x.var)] = self._var_ref(x.var)
+        return list(seen.values())
+
+    def _memo(self, e: ir.Expr) -> str:
+        """A maximal lane-invariant expression, computed at most once per evaluator call.
+
+        The per-call cache `hc` (shared by every chunk) is keyed by a site number and the
+        identity of the locals/parameters the expression reads; lane-invariant values are
+        never changed in place and the cache keeps its keys' objects alive, so equal keys mean
+        equal inputs.  The expression is still evaluated where it stands (never earlier), so
+        masks, divergence and floating-point behaviour are exactly those of the plain code."""
+        deps = self._deps([e])
+        saved = self.memo_ok
+        self.memo_ok = False
+        code = getattr(self, "e_" + type(e).__name__)(e)
+        self.memo_ok = saved
+        return self._memo_code(code, deps)
+
+    def _memo_code(self, code: str, deps: list[str]) -> str:
+        self.mw.sites += 1
+        site = self.mw.sites
+        self.uses_memo = True
+        h = self.temp("h")
+        k = str(site)
+        if deps:
+            k = self.temp("k")
+            self.line(f"{k} = rt.key({site}, {', '.join(deps)})")
+        # No attribute is taken on anything but `rt` in emitted code: `in` and subscripts.
+        self.line(f"if {k} in hc:")
+        self.line(f"    {h} = hc[{k}]")
+        self.line("else:")
+        self.line(f"    {h} = rt.keep(hc, {k}, {code}{''.join(', ' + d for d in deps)})")
+        return h
 
     def e_Literal(self, e: ir.Literal) -> str:
         return self.mw.const(e.type, e.value)
@@ -857,8 +1002,13 @@ class _FunctionWriter:
 
     def e_Select(self, e: ir.Select) -> str:
         c = self.expr(e.cond)
+        lazy = self.u.uniform(e.cond) and isinstance(e.cond.type, Scalar)
+        saved = self.memo_ok
+        if lazy:  # a Python conditional: nothing of an arm may run before the condition
+            self.memo_ok = False
         a = self.expr(e.true)
         b = self.expr(e.false)
+        self.memo_ok = saved
         if self.u.uniform(e.cond) and isinstance(e.cond.type, Scalar):
             return f"({a} if rt.u({c}) else {b})"
         return f"rt.select({c}, {a}, {b})"

@@ -166,6 +166,7 @@ class Evaluator:
                               for name, _t in self._members}
         g0["#n"] = 1
         g0["#discard"] = None
+        g0["#u"] = self.rt.cache()  # lane-invariant values, computed once per call
         # Outputs are filled lanes-last (contiguous rows per chunk, no strided transpose) and
         # returned as (N, ...) views of that storage.
         out = {key: np.empty(contract.leaf_shape(t) + (n,), dtype=self._dtype_of(t))

@@ -209,6 +209,31 @@ class Runtime:
         r ^= bv
         return r.view(a.dtype)
 
+    # --- lane-invariant values memoized per evaluator call -------------------------------------
+
+    @staticmethod
+    def cache() -> dict:
+        """A fresh per-call memo (`g['#u']`, shared by every chunk of one evaluation)."""
+        return {_ALIVE: []}
+
+    @staticmethod
+    def key(site: int, *deps) -> tuple:
+        """The memo key of a site given the objects its expression reads.  Identity is
+        enough: values are never changed in place, and `keep` keeps the objects alive, so an
+        id is never reused for another object while the cache exists."""
+        return (site, *map(id, deps))
+
+    @staticmethod
+    def keep(cache: dict, key, value, *deps):
+        """Store `value` under `key` if it is lane-invariant (one lane wide: a value computed
+        from per-lane inputs -- a function also called as the entry point -- is not) and the
+        cache is not full; return the value either way."""
+        if len(cache) < _MEMO_LIMIT and _one_lane(value):
+            cache[key] = value
+            if deps:
+                cache[_ALIVE].append(deps)
+        return value
+
     # --- reading and writing parts ------------------------------------------------------------
 
     @staticmethod
@@ -579,6 +604,21 @@ class Runtime:
         rows = [np.stack([self.dot(a[i], b[:, j]) for j in range(b.shape[1])])
                 for i in range(a.shape[0])]
         return np.stack(rows)
+
+
+_ALIVE = "#alive"  # the memo's list of key objects kept alive (not an int or tuple key)
+_MEMO_LIMIT = 1 << 14  # entries per call; beyond it values are recomputed (still correct)
+
+
+def _one_lane(v) -> bool:
+    if isinstance(v, dict):
+        return all(_one_lane(x) for x in v.values())
+    if isinstance(v, (list, tuple)):
+        return all(_one_lane(x) for x in v)
+    if v is None:
+        return True
+    shape = np.shape(v)
+    return bool(shape) and shape[-1] == 1
 
 
 def lanes_last(x: np.ndarray) -> np.ndarray:

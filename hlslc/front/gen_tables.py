@@ -19,7 +19,7 @@ Lark:
 - per state, the terminals Lark's contextual lexer names as "expected" when no terminal of
   that state matches (keywords folded into IDENT are not among them).
 
-Invariants of the output: a pure function of grammar.lark, the Lark version and parser.py's
+Invariants of the output: a pure function of grammar.lark, the Lark version and build.py's
 postlexer/builder; deterministic (sorted, canonical numbering); keyed by GRAMMAR_SHA256 so
 parser.py can tell when grammar.lark changed after generation.
 """
@@ -79,7 +79,7 @@ def _rule_shapes(lark_obj, rules, builder_cls):
                 raise SystemExit(f"gen_tables: builder method for inlined rule {name}")
             callback = ""  # Lark builds a Tree whose children the parent splices in
         elif not has_method:
-            raise SystemExit(f"gen_tables: parser._Builder has no method {name!r}")
+            raise SystemExit(f"gen_tables: build.Builder has no method {name!r}")
         else:
             callback = name
         out.append((str(rule.origin.name), len(rule.expansion), callback, expand1, include, tail))
@@ -91,7 +91,7 @@ def build() -> dict:
     import lark
     from lark.parsers.lalr_analysis import Shift
 
-    from hlslc.front import parser
+    from hlslc.front import build, parser
 
     grammar = Path(parser.GRAMMAR_PATH).read_bytes()
     lk = parser.build_lark(use_cache=False)
@@ -173,7 +173,7 @@ def build() -> dict:
         "IGNORE": ignore,
         "UNLESS": unless,
         "LITERALS": dict(sorted(literals.items())),
-        "RULES": tuple(_rule_shapes(lk, rules, parser._Builder)),
+        "RULES": tuple(_rule_shapes(lk, rules, build.Builder)),
         "KEYSETS": tuple(keysets),
         "STATES": tuple(rows),
         "LEX_EXPECTED_SETS": tuple(lex_sets),

@@ -305,11 +305,15 @@ def options_from_args(args: argparse.Namespace) -> Options:
     )
 
 
-def write_output(path: str | None, text: str) -> None:
-    """Write `text` to `path`, or stdout when path is None or '-'."""
+def write_output(path: str | None, text: str, inputs: tuple[str, ...] = ()) -> None:
+    """Write `text` to `path`, or stdout when path is None or '-'.  Never over one of the
+    `inputs` (`hlslc compile a.hlsl -o a.hlsl` would lose the shader)."""
     if path is None or path == "-":
         sys.stdout.write(text)
         return
+    for source in inputs:
+        if os.path.exists(path) and os.path.exists(source) and os.path.samefile(path, source):
+            raise UsageError(f"-o {path}: refusing to overwrite the input file '{source}'")
     with open(path, "w", encoding="utf-8") as fh:
         fh.write(text)
 
@@ -325,7 +329,7 @@ def cmd_compile(args: argparse.Namespace) -> int:
     compiled = compile_file(args.file, options)
     compiled.diagnostics.print()
     text = _resolve(TARGETS[args.target])(compiled.module, args)
-    write_output(args.output, text)
+    write_output(args.output, text, compiled.sources)
     return 0
 
 

@@ -46,6 +46,7 @@ class Options(Record, frozen=False):
 class Compiled(Record, frozen=False):
     module: Module
     diagnostics: Diagnostics
+    sources: tuple[str, ...] = ()  # the files read: the source, then its includes
 
 
 def read_source(path: str, diags: Diagnostics) -> SourceFile:
@@ -116,7 +117,7 @@ def _compile(source: SourceFile, options: Options, diags: Diagnostics | None = N
         tu, diags, entry=options.entry, stage=options.stage, default_major=options.default_major
     )
     diags.check()
-    return Compiled(module, diags)
+    return Compiled(module, diags, (source.path, *pre.includes))
 
 
 __all__ = ["CompileError", "Compiled", "Options", "compile_file", "compile_source"]

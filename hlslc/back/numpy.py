@@ -7,18 +7,22 @@ uniform and static global names to values (plus '#n', the lane count, and '#disc
 tuple (value if non-void, then every out/inout parameter in order), or None.  The values are
 those of `hlslc.run.np_rt` (lanes on the last axis, lane-invariant values with one lane).
 
+This module holds the module writer and the statement writer (masks, merges, control flow);
+`numpy_expr` the expression writer (its base class) and memo sites, `numpy_uniform` the
+lane-invariance analyses, `numpy_names` every name that reaches the text.
+
 Invariants:
 * No loop over lanes, ever.  Divergent control flow runs under masks: an `if` on a per-lane
   condition runs each side (skipped when its mask is empty) and merges; loops run until no
   lane is active; return/break/continue/discard retire lanes from the current mask.
-* A condition proven lane-invariant (by `_Uniformity`: it reads only uniforms, statics,
+* A condition proven lane-invariant (by `numpy_uniform.Uniformity`: it reads only uniforms, statics,
   literals and locals assigned such values outside divergent code) becomes a plain Python
   `if`/`for`, so `for (i = 0; i < NUM_LIGHTS; ++i)` costs nothing per lane.
 * Assignments merge with the mask only when some lane that is inactive here will read the
   variable again (it is declared outside a divergent construct that parks lanes); lanes that
   returned never read locals again, so code after `if (d > r) return 0;` runs unmasked.
 * Maximal lane-invariant expressions and lane-invariant calls are memoized per evaluator call
-  (`_FunctionWriter._memo`, the cache `g['#u']`), keyed by the identity of what they read;
+  (`ExprWriter._memo`, the cache `g['#u']`), keyed by the identity of what they read;
   they are evaluated where they stand, so the cache changes no value, only how often.
 * Only names from `hlslc.back.numpy_names` and numbers from `number_literal` are spliced into
   the text, so the emitted module is safe to exec whatever the HLSL identifiers are.
@@ -29,6 +33,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from hlslc.back.numpy_expr import ExprWriter, element_base, numeric_shape
 from hlslc.back.numpy_names import (
     check_ident,
     const_name,
@@ -37,10 +42,16 @@ from hlslc.back.numpy_names import (
     number_literal,
     var_name,
 )
+from hlslc.back.numpy_uniform import (
+    Uniformity,
+    contains,
+    discarding,
+    memo_params,
+    root_var,
+    written_statics,
+)
 from hlslc.ir import nodes as ir
-from hlslc.ir.intrinsics import INTRINSICS
-from hlslc.ir.types import Array, Matrix, Scalar, ScalarKind, Struct, Type, Vector, scalar_of
-from hlslc.ir.walk import nodes, statements
+from hlslc.ir.types import Array, Scalar, ScalarKind, Struct, Type, scalar_of
 
 _KIND_CODE = {ScalarKind.BOOL: "b", ScalarKind.INT: "i", ScalarKind.UINT: "u",
               ScalarKind.HALF: "f", ScalarKind.FLOAT: "f", ScalarKind.DOUBLE: "f"}
@@ -48,10 +59,6 @@ _KIND_CODE = {ScalarKind.BOOL: "b", ScalarKind.INT: "i", ScalarKind.UINT: "u",
 # Mask states besides None (every lane) and a variable name.
 NONE_ACTIVE = "<no lane>"  # statically no active lane, Python control continues
 EXITED = "<exited>"  # Python control left (return/break/continue emitted)
-
-_ELEMENTWISE = frozenset(
-    name for name, d in INTRINSICS.items()
-    if d.params and all(p in ("T", "Tf") for p in d.params) and d.result in ("T", "B", "I"))
 
 
 def emit_numpy(module: ir.Module, *, fp: str = "d3d") -> str:
@@ -80,9 +87,9 @@ class _ModuleWriter:
         self.const_lines: list[str] = []
         self.zeros: dict[Type, str] = {}
         self.zero_lines: list[str] = []
-        self.written_statics = _written_statics(module)
-        self.discarding = _discarding(module)
-        self.memo_params = _memo_params(module, self.written_statics, self.discarding)
+        self.written_statics = written_statics(module)
+        self.discarding = discarding(module)
+        self.memo_params = memo_params(module, self.written_statics, self.discarding)
         self.sites = 0  # memo sites, numbered in emission order (deterministic)
 
     def write(self) -> str:
@@ -127,248 +134,17 @@ class _ModuleWriter:
         if isinstance(t, Struct):
             code = "{" + ", ".join(f"{key_literal(f.name)}: {self.zero(f.type)}"
                                    for f in t.fields) + "}"
-        elif isinstance(t, Array) and _base(t).__class__ is Struct:
+        elif isinstance(t, Array) and element_base(t).__class__ is Struct:
             code = "[" + ", ".join([self.zero(t.element)] * t.length) + "]"
         else:
-            shape = _numeric_shape(t)
-            code = f"rt.zeros({kind_code(_base(t))!r}, {shape!r})"
+            shape = numeric_shape(t)
+            code = f"rt.zeros({kind_code(element_base(t))!r}, {shape!r})"
         name = f"z_{len(self.zeros) + 1}"
         self.zeros[t] = name
         self.zero_lines.append(f"{name} = {code}")
         return name
 
 
-def _base(t: Type) -> Type:
-    while isinstance(t, Array):
-        t = t.element
-    return t
-
-
-def _numeric_shape(t: Type) -> tuple[int, ...]:
-    dims: list[int] = []
-    while isinstance(t, Array):
-        dims.append(t.length)
-        t = t.element
-    if isinstance(t, Vector):
-        dims.append(t.size)
-    elif isinstance(t, Matrix):
-        dims.extend((t.rows, t.cols))
-    return tuple(dims)
-
-
-def _written_statics(module: ir.Module) -> set[int]:
-    """ids of static globals assigned in some function (those are per-lane variables)."""
-    out: set[int] = set()
-    for fn in module.functions:
-        for s in statements(fn.body):
-            targets = []
-            if isinstance(s, ir.Assign):
-                targets.append(s.target)
-            elif isinstance(s, ir.Call):
-                targets.extend(a for a, p in zip(s.args, s.callee.params, strict=True)
-                               if p.direction is not ir.ParamDir.IN)
-            for t in targets:
-                v = _root_var(t)
-                if v is not None and v.kind is ir.VarKind.STATIC:
-                    out.add(id(v))
-    return out
-
-
-def _discarding(module: ir.Module) -> frozenset[int]:
-    """ids of the signatures of functions that may `discard` (directly or through a call):
-    such calls have an effect besides their results, so they are never memoized."""
-    by_sig = {id(f.sig): f for f in module.functions}
-    calls = {k: [st.callee for st in statements(f.body) if isinstance(st, ir.Call)]
-             for k, f in by_sig.items()}
-    out = {k for k, f in by_sig.items()
-           if any(isinstance(st, ir.Discard) for st in statements(f.body))}
-    changed = True
-    while changed:
-        changed = False
-        for k in by_sig:
-            if k not in out and any(id(c) in out for c in calls[k]):
-                out.add(k)
-                changed = True
-    return frozenset(out)
-
-
-def _memo_params(module: ir.Module, written_statics: set[int],
-                 unmemoized: frozenset[int]) -> dict[int, frozenset[int]]:
-    """Per function (id of its signature): the `in` parameters (ids of their vars) that every
-    call site in the module passes a lane-invariant value (a greatest fixpoint).
-
-    Only the memo analysis uses this: a function is emitted once and may also be the entry
-    point called with per-lane arguments, so control flow never relies on it; memoized values
-    are keyed by the identity of their inputs (`Runtime.key`), which stays correct either way."""
-    by_sig = {id(f.sig): f for f in module.functions}
-    called: set[int] = set()
-    for f in module.functions:
-        for st in statements(f.body):
-            if isinstance(st, ir.Call):
-                called.add(id(st.callee))
-    assumed = {k: frozenset(id(p.var) for p in f.sig.params if p.direction is ir.ParamDir.IN)
-               if k in called else frozenset() for k, f in by_sig.items()}
-    while True:
-        new = dict(assumed)
-        for k, f in by_sig.items():
-            base = _Uniformity(f, written_statics)
-            mu = _Uniformity(f, written_statics, assumed=assumed[k], base=base,
-                             unmemoized=unmemoized)
-            for st in statements(f.body):
-                if not isinstance(st, ir.Call) or id(st.callee) not in new:
-                    continue
-                drop = {id(p.var) for a, p in zip(st.args, st.callee.params, strict=True)
-                        if not mu.uniform(a)}
-                if drop & new[id(st.callee)]:
-                    new[id(st.callee)] = new[id(st.callee)] - drop
-        if new == assumed:
-            return assumed
-        assumed = new
-
-
-def _cheap(e: ir.Expr) -> bool:
-    """Reads that cost less than a cache lookup: names, literals, fields, constant indices."""
-    while isinstance(e, (ir.Member, ir.Index)):
-        if isinstance(e, ir.Index) and not isinstance(e.index, ir.Literal):
-            return False
-        e = e.base
-    return isinstance(e, (ir.Load, ir.Literal))
-
-
-def _root_var(e: ir.Expr) -> ir.Var | None:
-    while isinstance(e, (ir.Member, ir.Index, ir.Swizzle)):
-        e = e.base
-    return e.var if isinstance(e, ir.Load) else None
-
-
-# --- uniformity ------------------------------------------------------------------------------
-
-
-class _Uniformity:
-    """Which locals of one function hold lane-invariant values (a monotone fixpoint).
-
-    Parameters are assumed per-lane (a function is emitted once for every caller).  A local is
-    per-lane when some assignment gives it a per-lane value, or happens inside a divergent
-    `if`/loop (masks and merges make values lane-dependent there)."""
-
-    def __init__(self, fn: ir.Function | None, written_statics: set[int], *,
-                 assumed: frozenset[int] = frozenset(), base: _Uniformity | None = None,
-                 unmemoized: frozenset[int] = frozenset()) -> None:
-        # `base` given: the memo analysis (see `_memo_params`).  Parameters in `assumed` (ids
-        # of their vars) are lane-invariant at every call site; which code is divergent, and
-        # which calls run unmasked, is the base analysis's decision (it is what the writer
-        # emits); a call result is invariant only when the call is memoized (not `unmemoized`).
-        self.varying: set[int] = set()
-        self.written_statics = written_statics
-        self.loop_varying: dict[int, bool] = {}
-        self.base = base
-        self.unmemoized = unmemoized
-        if fn is None:
-            return
-        for p in fn.sig.params:
-            if id(p.var) not in assumed or p.direction is not ir.ParamDir.IN:
-                self.varying.add(id(p.var))
-        while True:
-            before = len(self.varying)
-            self._block(fn.body, False)
-            if len(self.varying) == before:
-                break
-
-    def var_uniform(self, v: ir.Var) -> bool:
-        if v.kind is ir.VarKind.UNIFORM:
-            return True
-        if v.kind is ir.VarKind.STATIC:
-            return id(v) not in self.written_statics
-        return id(v) not in self.varying
-
-    def uniform(self, e: ir.Expr) -> bool:
-        for x in nodes(e):
-            if isinstance(x, ir.Load) and not self.var_uniform(x.var):
-                return False
-        return True
-
-    def _mark(self, target: ir.Expr | None) -> None:
-        v = _root_var(target) if isinstance(target, ir.Expr) else target
-        if v is not None and v.kind in (ir.VarKind.LOCAL, ir.VarKind.PARAM):
-            self.varying.add(id(v))
-
-    def _block(self, b: ir.Block, div: bool) -> None:
-        for s in b.stmts:
-            self._stmt(s, div)
-
-    def _stmt(self, s: ir.Stmt, div: bool) -> None:
-        if isinstance(s, ir.Block):
-            self._block(s, div)
-        elif isinstance(s, ir.Declare):
-            if div or (s.init is not None and not self.uniform(s.init)):
-                self._mark(s.var)
-        elif isinstance(s, ir.Assign):
-            if div or not self.uniform(s.value) or not self.uniform(s.target):
-                self._mark(s.target)
-        elif isinstance(s, ir.Call):
-            ins = [a for a, p in zip(s.args, s.callee.params, strict=True)]
-            judge = self.base or self
-            if div or not all(judge.uniform(a) for a in ins) or self.written_statics or \
-                    (self.base is not None and id(s.callee) in self.unmemoized):
-                self._mark(s.result)
-                for a, p in zip(s.args, s.callee.params, strict=True):
-                    if p.direction is not ir.ParamDir.IN:
-                        self._mark(a)
-        elif isinstance(s, ir.If):
-            d = div or not (self.base or self).uniform(s.cond)
-            self._block(s.then, d)
-            if s.orelse is not None:
-                self._block(s.orelse, d)
-        elif isinstance(s, ir.Loop):
-            if self.base is not None:
-                varying = self.base.loop_varying.get(id(s), True)
-            else:
-                varying = (s.cond is not None and not self.uniform(s.cond)) or \
-                    _has_divergent_exit(s.body, self)
-            self.loop_varying[id(s)] = varying
-            d = div or varying
-            self._block(s.cond_prelude, d)
-            self._block(s.body, d)
-            self._block(s.step, d)
-
-
-def _has_divergent_exit(body: ir.Block, u: _Uniformity) -> bool:
-    """A break/continue of this loop under a per-lane `if` (so lanes leave at different
-    iterations)."""
-    stack: list[tuple[ir.Stmt, bool]] = [(body, False)]
-    while stack:
-        s, under = stack.pop()
-        if isinstance(s, (ir.Break, ir.Continue)) and under:
-            return True
-        if isinstance(s, ir.Block):
-            stack.extend((x, under) for x in s.stmts)
-        elif isinstance(s, ir.If):
-            d = under or not u.uniform(s.cond)
-            stack.append((s.then, d))
-            if s.orelse is not None:
-                stack.append((s.orelse, d))
-        # nested loops own their break/continue
-    return False
-
-
-def _contains(body: ir.Stmt, kinds, own_loop_only: bool = False) -> bool:
-    stack = [body]
-    while stack:
-        s = stack.pop()
-        if isinstance(s, kinds):
-            return True
-        if isinstance(s, ir.Block):
-            stack.extend(s.stmts)
-        elif isinstance(s, ir.If):
-            stack.append(s.then)
-            if s.orelse is not None:
-                stack.append(s.orelse)
-        elif isinstance(s, ir.Loop) and not own_loop_only:
-            stack.extend((s.cond_prelude, s.body, s.step))
-    return False
-
-
-# --- functions ---------------------------------------------------------------------------------
 
 
 @dataclass
@@ -382,7 +158,7 @@ class _LoopCtx:
 
 
 @dataclass
-class _FunctionWriter:
+class _FunctionWriter(ExprWriter):
     mw: _ModuleWriter
     fn: ir.Function | None
     lines: list[str] = field(default_factory=list)
@@ -401,15 +177,15 @@ class _FunctionWriter:
     loops: list[_LoopCtx] = field(default_factory=list)
 
     def __post_init__(self) -> None:
-        self.u = _Uniformity(self.fn, self.mw.written_statics)
+        self.u = Uniformity(self.fn, self.mw.written_statics)
         # The memo analysis: what may be computed once per evaluator call (see `_memo`).
         self.mu = None
         self.memo_ok = False
         self.uses_memo = False
         if self.fn is not None:
-            self.mu = _Uniformity(self.fn, self.mw.written_statics,
-                                  assumed=self.mw.memo_params.get(id(self.fn.sig), frozenset()),
-                                  base=self.u, unmemoized=self.mw.discarding)
+            self.mu = Uniformity(self.fn, self.mw.written_statics,
+                                 assumed=self.mw.memo_params.get(id(self.fn.sig), frozenset()),
+                                 base=self.u, unmemoized=self.mw.discarding)
             self.memo_ok = True
 
     # -- plumbing --
@@ -534,7 +310,7 @@ class _FunctionWriter:
         self.assign(s.target, self.expr(s.value))
 
     def assign(self, target: ir.Expr, value: str) -> None:
-        root = _root_var(target)
+        root = root_var(target)
         if root is None:
             raise ValueError("assignment target is not an l-value")
         mask = self._mask_code() if self.need_merge(root) else None
@@ -542,11 +318,6 @@ class _FunctionWriter:
             raise ValueError(f"assignment to uniform '{root.name}'")
         lhs = self._var_ref(root)
         self.line(f"{lhs} = {self._update(target, value, mask)}")
-
-    def _var_ref(self, v: ir.Var) -> str:
-        if v.kind in (ir.VarKind.UNIFORM, ir.VarKind.STATIC):
-            return f"g[{key_literal(v.name)}]"
-        return self.name(v)
 
     def _update(self, target: ir.Expr, value: str, mask: str | None) -> str:
         """The new value of target's root variable after `target = value` under `mask`."""
@@ -729,9 +500,9 @@ class _FunctionWriter:
     def s_Loop(self, s: ir.Loop) -> None:
         varying = self.u.loop_varying.get(id(s), True)
         m_in = self.mask
-        has_exit = _contains(s.body, (ir.Return, ir.Discard)) or \
-            _contains(s.cond_prelude, (ir.Return, ir.Discard))
-        has_cont = _contains(s.body, ir.Continue, own_loop_only=True)
+        has_exit = contains(s.body, (ir.Return, ir.Discard)) or \
+            contains(s.cond_prelude, (ir.Return, ir.Discard))
+        has_cont = contains(s.body, ir.Continue, own_loop_only=True)
         if has_exit:
             # Lanes may return in one iteration and must keep their out values in the next.
             self.retired = True
@@ -873,197 +644,3 @@ class _FunctionWriter:
         if self.mask is not EXITED:
             self.line("continue")
         self.mask = EXITED
-
-    # -- expressions --
-
-    def expr(self, e: ir.Expr) -> str:
-        if self.memo_ok and not _cheap(e) and self.mu.uniform(e):
-            return self._memo(e)
-        return getattr(self, "e_" + type(e).__name__)(e)
-
-    # -- lane-invariant values, once per evaluator call --
-
-    def _deps(self, roots) -> list[str]:
-        """The locals and parameters the expressions `roots` read (source order, once each):
-        with the uniforms and constants, which are fixed for the call, they determine the
-        value."""
-        seen: dict[int, str] = {}
-        for r in roots:
-            for x in nodes(r):
-                if isinstance(x, ir.Load) and x.var.kind in (ir.VarKind.LOCAL,
-                                                             ir.VarKind.PARAM):
-                    if id(x.var) not in seen:
-                        seen[id(x.var)] = self._var_ref(x.var)
-        return list(seen.values())
-
-    def _memo(self, e: ir.Expr) -> str:
-        """A maximal lane-invariant expression, computed at most once per evaluator call.
-
-        The per-call cache `hc` (shared by every chunk) is keyed by a site number and the
-        identity of the locals/parameters the expression reads; lane-invariant values are
-        never changed in place and the cache keeps its keys' objects alive, so equal keys mean
-        equal inputs.  The expression is still evaluated where it stands (never earlier), so
-        masks, divergence and floating-point behaviour are exactly those of the plain code."""
-        deps = self._deps([e])
-        saved = self.memo_ok
-        self.memo_ok = False
-        code = getattr(self, "e_" + type(e).__name__)(e)
-        self.memo_ok = saved
-        return self._memo_code(code, deps)
-
-    def _memo_code(self, code: str, deps: list[str]) -> str:
-        self.mw.sites += 1
-        site = self.mw.sites
-        self.uses_memo = True
-        h = self.temp("h")
-        k = str(site)
-        if deps:
-            k = self.temp("k")
-            self.line(f"{k} = rt.key({site}, {', '.join(deps)})")
-        # No attribute is taken on anything but `rt` in emitted code: `in` and subscripts.
-        self.line(f"if {k} in hc:")
-        self.line(f"    {h} = hc[{k}]")
-        self.line("else:")
-        self.line(f"    {h} = rt.keep(hc, {k}, {code}{''.join(', ' + d for d in deps)})")
-        return h
-
-    def e_Literal(self, e: ir.Literal) -> str:
-        return self.mw.const(e.type, e.value)
-
-    def e_Load(self, e: ir.Load) -> str:
-        return self._var_ref(e.var)
-
-    def e_Member(self, e: ir.Member) -> str:
-        return f"{self.expr(e.base)}[{key_literal(e.name)}]"
-
-    def e_Index(self, e: ir.Index) -> str:
-        base = self.expr(e.base)
-        t = e.base.type
-        length = t.length if isinstance(t, Array) else t.size if isinstance(t, Vector) else \
-            t.rows if isinstance(t, Matrix) else 1
-        if isinstance(e.index, ir.Literal):
-            k = int(e.index.value)
-            if 0 <= k < length:
-                return f"{base}[{k}]"
-            return f"rt.zeros_like({base}[0])"
-        idx = self.expr(e.index)
-        if self.u.uniform(e.index):
-            return f"rt.at({base}, {idx})"
-        return f"rt.gather({base}, {idx})"
-
-    def e_Swizzle(self, e: ir.Swizzle) -> str:
-        base = self.expr(e.base)
-        comps = e.components
-        if isinstance(e.base.type, Scalar):
-            return base if len(comps) == 1 else f"rt.splat({base}, ({len(comps)},))"
-        if len(comps) == 1:
-            return f"{base}[{comps[0]}]"
-        if list(comps) == list(range(comps[0], comps[0] + len(comps))):
-            return f"{base}[{comps[0]}:{comps[-1] + 1}]"
-        return f"{base}[{list(comps)!r}]"
-
-    def e_Unary(self, e: ir.Unary) -> str:
-        x = self.expr(e.operand)
-        if e.op == "-":
-            return f"(-{x})"
-        if e.op in ("!", "~"):
-            return f"(~{x})"
-        if e.op == "+":
-            return x
-        raise ValueError(f"unknown unary operator {e.op!r}")
-
-    def _operand(self, x: ir.Expr, other: ir.Expr) -> str:
-        """An operand of a component-wise operation; a splat broadcasts by itself (lanes are
-        last), so it is dropped when the other operand has the full shape."""
-        if isinstance(x, ir.Splat) and not isinstance(other, ir.Splat):
-            return self.expr(x.value)
-        return self.expr(x)
-
-    def e_Binary(self, e: ir.Binary) -> str:
-        a = self._operand(e.lhs, e.rhs)
-        b = self._operand(e.rhs, e.lhs)
-        kind = scalar_of(e.lhs.type).kind
-        op = e.op
-        if op in ("+", "-", "*", "<", "<=", ">", ">=", "==", "!=", "&", "|", "^"):
-            return f"({a} {op} {b})"
-        if op == "&&":
-            return f"({a} & {b})"
-        if op == "||":
-            return f"({a} | {b})"
-        if op == "/":
-            return f"({a} / {b})" if kind.is_float else f"rt.idiv({a}, {b})"
-        if op == "%":
-            return f"rt.fmod({a}, {b})" if kind.is_float else f"rt.imod({a}, {b})"
-        if op == "<<":
-            return f"rt.shl({a}, {b})"
-        if op == ">>":
-            return f"rt.shr({a}, {b})"
-        raise ValueError(f"unknown binary operator {op!r}")
-
-    def e_Select(self, e: ir.Select) -> str:
-        c = self.expr(e.cond)
-        lazy = self.u.uniform(e.cond) and isinstance(e.cond.type, Scalar)
-        saved = self.memo_ok
-        if lazy:  # a Python conditional: nothing of an arm may run before the condition
-            self.memo_ok = False
-        a = self.expr(e.true)
-        b = self.expr(e.false)
-        self.memo_ok = saved
-        if self.u.uniform(e.cond) and isinstance(e.cond.type, Scalar):
-            return f"({a} if rt.u({c}) else {b})"
-        return f"rt.select({c}, {a}, {b})"
-
-    def e_Convert(self, e: ir.Convert) -> str:
-        x = self.expr(e.value)
-        src = scalar_of(e.value.type).kind
-        dst = scalar_of(e.type).kind
-        if src is dst or (src.is_float and dst.is_float):
-            return x
-        if dst.is_float:
-            return f"rt.to_f({x})"
-        if dst is ScalarKind.BOOL:
-            return f"rt.to_b({x})"
-        if dst is ScalarKind.INT:
-            return f"rt.to_i({x})"
-        return f"rt.to_u({x})"
-
-    def e_Splat(self, e: ir.Splat) -> str:
-        return f"rt.splat({self.expr(e.value)}, {_numeric_shape(e.type)!r})"
-
-    def e_Truncate(self, e: ir.Truncate) -> str:
-        x = self.expr(e.value)
-        src, dst = e.value.type, e.type
-        if isinstance(dst, Scalar):
-            return f"{x}[0, 0]" if isinstance(src, Matrix) else f"{x}[0]"
-        if isinstance(dst, Vector):
-            return f"{x}[:{dst.size}]"
-        return f"{x}[:{dst.rows}, :{dst.cols}]"
-
-    def e_Construct(self, e: ir.Construct) -> str:
-        t = e.type
-        args = [self.expr(a) for a in e.args]
-        if isinstance(t, Struct):
-            return "{" + ", ".join(f"{key_literal(f.name)}: {a}"
-                                   for f, a in zip(t.fields, args, strict=True)) + "}"
-        if isinstance(t, Array):
-            if isinstance(_base(t), Struct) or isinstance(t.element, Array) and \
-                    isinstance(_base(t), Struct):
-                return "[" + ", ".join(args) + "]"
-            return f"rt.arr({', '.join(args)})"
-        return f"rt.vec({_numeric_shape(t)!r}, {', '.join(args)})"
-
-    def e_Intrinsic(self, e: ir.Intrinsic) -> str:
-        d = INTRINSICS.get(e.name)
-        if d is None:
-            raise ValueError(f"unknown intrinsic {e.name!r}")
-        fn = check_ident(d.numpy)
-        if e.name in _ELEMENTWISE and len(e.args) > 1:
-            full = [a for a in e.args if not isinstance(a, ir.Splat)]
-            if full:
-                args = [self.expr(a.value) if isinstance(a, ir.Splat) else self.expr(a)
-                        for a in e.args]
-            else:
-                args = [self.expr(a) for a in e.args]
-        else:
-            args = [self.expr(a) for a in e.args]
-        return f"rt.{fn}({', '.join(args)})"

@@ -51,7 +51,7 @@ import numpy as np
 
 from hlslc.diagnostics import CompileError, Diagnostics
 from hlslc.ir import nodes as ir
-from hlslc.ir.types import Array, Matrix, Scalar, ScalarKind, Struct, Type, Vector
+from hlslc.ir.types import Array, Matrix, Scalar, ScalarKind, Struct, Type, Vector, array_base
 
 RULES = ("d3d", "std140", "std430")
 REGISTER = 16
@@ -439,9 +439,7 @@ def _write(buf: bytearray, fl: TypeLayout, off: int, value: Any) -> None:
 
 
 def _base(t: Type) -> Type:
-    while isinstance(t, Array):
-        t = t.element
-    return t
+    return array_base(t)
 
 
 def unpack_cbuffer(layout: BufferLayout, data: bytes) -> dict[str, Any]:

@@ -26,7 +26,17 @@ from typing import Any
 
 import numpy as np
 
-from hlslc.ir.types import Array, Matrix, Scalar, ScalarKind, Struct, Type, Vector
+from hlslc.ir.types import (
+    Array,
+    Matrix,
+    Scalar,
+    ScalarKind,
+    Struct,
+    Type,
+    Vector,
+    array_base,
+    value_shape,
+)
 
 _DTYPE = {
     ScalarKind.BOOL: np.dtype(np.bool_),
@@ -47,17 +57,7 @@ def dtype_of(kind: ScalarKind) -> np.dtype:
 
 def canonical_shape(t: Type) -> tuple[int, ...]:
     """Array dims + (n,) / (rows, cols) / () of a numeric type (or array of one)."""
-    dims: list[int] = []
-    while isinstance(t, Array):
-        dims.append(t.length)
-        t = t.element
-    if isinstance(t, Scalar):
-        return tuple(dims)
-    if isinstance(t, Vector):
-        return (*dims, t.size)
-    if isinstance(t, Matrix):
-        return (*dims, t.rows, t.cols)
-    raise TypeError(f"{t} is not numeric")
+    return value_shape(t)
 
 
 def zero_value(t: Type) -> Any:
@@ -220,9 +220,7 @@ def _assign(node, tokens: list[str | int], value: Any, path: str, what: str) -> 
 
 
 def _base_name(t: Type) -> str:
-    while isinstance(t, Array):
-        t = t.element
-    return str(t)
+    return str(array_base(t))
 
 
 def _convert(value: Any, kind: ScalarKind, shape: tuple[int, ...], path: str, base: Type,

@@ -33,7 +33,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from hlslc.back.numpy_expr import ExprWriter, element_base, numeric_shape
+from hlslc.back.numpy_expr import ExprWriter
 from hlslc.back.numpy_names import (
     check_ident,
     const_name,
@@ -51,7 +51,16 @@ from hlslc.back.numpy_uniform import (
     written_statics,
 )
 from hlslc.ir import nodes as ir
-from hlslc.ir.types import Array, Scalar, ScalarKind, Struct, Type, scalar_of
+from hlslc.ir.types import (
+    Array,
+    Scalar,
+    ScalarKind,
+    Struct,
+    Type,
+    array_base,
+    scalar_of,
+    value_shape,
+)
 
 _KIND_CODE = {ScalarKind.BOOL: "b", ScalarKind.INT: "i", ScalarKind.UINT: "u",
               ScalarKind.HALF: "f", ScalarKind.FLOAT: "f", ScalarKind.DOUBLE: "f"}
@@ -134,11 +143,11 @@ class _ModuleWriter:
         if isinstance(t, Struct):
             code = "{" + ", ".join(f"{key_literal(f.name)}: {self.zero(f.type)}"
                                    for f in t.fields) + "}"
-        elif isinstance(t, Array) and element_base(t).__class__ is Struct:
+        elif isinstance(t, Array) and array_base(t).__class__ is Struct:
             code = "[" + ", ".join([self.zero(t.element)] * t.length) + "]"
         else:
-            shape = numeric_shape(t)
-            code = f"rt.zeros({kind_code(element_base(t))!r}, {shape!r})"
+            shape = value_shape(t)
+            code = f"rt.zeros({kind_code(array_base(t))!r}, {shape!r})"
         name = f"z_{len(self.zeros) + 1}"
         self.zeros[t] = name
         self.zero_lines.append(f"{name} = {code}")

@@ -23,30 +23,22 @@ from hlslc.back.numpy_names import check_ident, key_literal
 from hlslc.back.numpy_uniform import cheap
 from hlslc.ir import nodes as ir
 from hlslc.ir.intrinsics import INTRINSICS
-from hlslc.ir.types import Array, Matrix, Scalar, ScalarKind, Struct, Type, Vector, scalar_of
+from hlslc.ir.types import (
+    Array,
+    Matrix,
+    Scalar,
+    ScalarKind,
+    Struct,
+    Vector,
+    array_base,
+    scalar_of,
+    value_shape,
+)
 from hlslc.ir.walk import nodes
 
 _ELEMENTWISE = frozenset(
     name for name, d in INTRINSICS.items()
     if d.params and all(p in ("T", "Tf") for p in d.params) and d.result in ("T", "B", "I"))
-
-
-def element_base(t: Type) -> Type:
-    while isinstance(t, Array):
-        t = t.element
-    return t
-
-
-def numeric_shape(t: Type) -> tuple[int, ...]:
-    dims: list[int] = []
-    while isinstance(t, Array):
-        dims.append(t.length)
-        t = t.element
-    if isinstance(t, Vector):
-        dims.append(t.size)
-    elif isinstance(t, Matrix):
-        dims.extend((t.rows, t.cols))
-    return tuple(dims)
 
 
 class ExprWriter:
@@ -213,7 +205,7 @@ class ExprWriter:
         return f"rt.to_u({x})"
 
     def e_Splat(self, e: ir.Splat) -> str:
-        return f"rt.splat({self.expr(e.value)}, {numeric_shape(e.type)!r})"
+        return f"rt.splat({self.expr(e.value)}, {value_shape(e.type)!r})"
 
     def e_Truncate(self, e: ir.Truncate) -> str:
         x = self.expr(e.value)
@@ -231,11 +223,11 @@ class ExprWriter:
             return "{" + ", ".join(f"{key_literal(f.name)}: {a}"
                                    for f, a in zip(t.fields, args, strict=True)) + "}"
         if isinstance(t, Array):
-            if isinstance(element_base(t), Struct) or isinstance(t.element, Array) and \
-                    isinstance(element_base(t), Struct):
+            if isinstance(array_base(t), Struct) or isinstance(t.element, Array) and \
+                    isinstance(array_base(t), Struct):
                 return "[" + ", ".join(args) + "]"
             return f"rt.arr({', '.join(args)})"
-        return f"rt.vec({numeric_shape(t)!r}, {', '.join(args)})"
+        return f"rt.vec({value_shape(t)!r}, {', '.join(args)})"
 
     def e_Intrinsic(self, e: ir.Intrinsic) -> str:
         d = INTRINSICS.get(e.name)

@@ -225,6 +225,23 @@ def shape_of(t: Type) -> tuple[int, ...]:
     raise TypeError(f"{t} is not numeric")
 
 
+def array_base(t: Type) -> Type:
+    """The innermost element type of an array (of arrays); `t` itself for a non-array."""
+    while isinstance(t, Array):
+        t = t.element
+    return t
+
+
+def value_shape(t: Type) -> tuple[int, ...]:
+    """Array dims, then the numeric shape: `float3x4 m[2]` -> (2, 3, 4).  This is the shape of
+    one value in the NPZ contract, the packer and the NumPy backend."""
+    dims: list[int] = []
+    while isinstance(t, Array):
+        dims.append(t.length)
+        t = t.element
+    return (*dims, *shape_of(t))
+
+
 def with_shape(kind: ScalarKind, shape: tuple[int, ...]) -> Type:
     if not shape:
         return scalar(kind)

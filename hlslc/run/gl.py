@@ -27,7 +27,7 @@ import numpy as np
 
 from hlslc.back.glsl import GlslShader, emit_function_wrapper, emit_glsl, is_flat_matrix
 from hlslc.ir import nodes as ir
-from hlslc.ir.types import Array, Matrix, ScalarKind, Struct, Type, Vector, scalar_of
+from hlslc.ir.types import Array, Matrix, ScalarKind, Struct, Type, Vector, array_base, scalar_of
 from hlslc.layout import pack_cbuffer
 
 _CONTEXT = None
@@ -86,9 +86,7 @@ def _shape(t: Type) -> tuple[int, ...]:
 
 
 def _base_kind(t: Type) -> ScalarKind:
-    while isinstance(t, Array):
-        t = t.element
-    return scalar_of(t).kind
+    return scalar_of(array_base(t)).kind
 
 
 def _words_per(kind: ScalarKind) -> int:

@@ -41,24 +41,25 @@ members are in declaration order (offsets need not increase when packoffset reor
 
 from __future__ import annotations
 
-import struct as _struct
-from collections.abc import Iterator, Mapping
-from dataclasses import dataclass
 from functools import lru_cache
-from typing import Any
-
-import numpy as np
 
 from hlslc.diagnostics import CompileError, Diagnostics
 from hlslc.ir import nodes as ir
 from hlslc.ir.types import Array, Matrix, Scalar, ScalarKind, Struct, Type, Vector, array_base
+from hlslc.record import Record
+
+TYPE_CHECKING = False  # (not typing's: `hlslc compile` never imports typing)
+if TYPE_CHECKING:
+    from collections.abc import Iterator, Mapping
+    from typing import Any
+
+    import numpy as np
 
 RULES = ("d3d", "std140", "std430")
 REGISTER = 16
 
 
-@dataclass(frozen=True, slots=True)
-class TypeLayout:
+class TypeLayout(Record):
     """The layout of one type under one rule set.
 
     `size` is the unpadded size in d3d (`float a[3]`: 36, column_major `float3x3`: 44) and the
@@ -82,8 +83,7 @@ class TypeLayout:
         return isinstance(self.type, (Array, Struct, Matrix))
 
 
-@dataclass(frozen=True, slots=True)
-class FieldLayout:
+class FieldLayout(Record):
     """A member placed at `offset` bytes from the start of its struct or cbuffer."""
 
     name: str
@@ -91,8 +91,7 @@ class FieldLayout:
     layout: TypeLayout
 
 
-@dataclass(frozen=True, slots=True)
-class BufferLayout:
+class BufferLayout(Record):
     """A whole cbuffer: members in declaration order, `size` the end of the furthest member,
     `padded_size` that rounded up to a register (what a D3D app allocates)."""
 
@@ -310,8 +309,7 @@ def layout_module(module: ir.Module, rules: str = "d3d",
 # --- walking a layout -------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
-class Leaf:
+class Leaf(Record):
     """One scalar or vector stored contiguously: a vector, a matrix row/column, a scalar."""
 
     path: str
@@ -351,6 +349,8 @@ def buffer_leaves(layout: BufferLayout) -> Iterator[Leaf]:
 
 def data_mask(layout: BufferLayout) -> np.ndarray:
     """Bool per byte of the padded buffer: True where some member's data lives."""
+    import numpy as np
+
     mask = np.zeros(layout.padded_size, dtype=bool)
     for leaf in buffer_leaves(layout):
         mask[leaf.offset:leaf.offset + leaf.size] = True
@@ -383,14 +383,18 @@ def _without_packoffset(v: ir.Var) -> ir.Var:
 
 
 # --- packing ----------------------------------------------------------------------------------
+#
+# Values are NumPy arrays, but the table above is all `hlslc compile` needs, and importing
+# NumPy would cost that command 55-95 ms (three times the rest of its start-up): NumPy is
+# imported by the packing functions themselves (after the first time, a dictionary lookup).
 
-_DTYPES = {
-    ScalarKind.BOOL: np.dtype("<u4"),
-    ScalarKind.INT: np.dtype("<i4"),
-    ScalarKind.UINT: np.dtype("<u4"),
-    ScalarKind.HALF: np.dtype("<f4"),
-    ScalarKind.FLOAT: np.dtype("<f4"),
-    ScalarKind.DOUBLE: np.dtype("<f8"),
+_DTYPES = {  # storage dtype of each scalar kind (little-endian, as D3D buffers are)
+    ScalarKind.BOOL: "<u4",
+    ScalarKind.INT: "<i4",
+    ScalarKind.UINT: "<u4",
+    ScalarKind.HALF: "<f4",
+    ScalarKind.FLOAT: "<f4",
+    ScalarKind.DOUBLE: "<f8",
 }
 
 
@@ -415,6 +419,8 @@ def pack_cbuffer(layout: BufferLayout, values: Mapping[str, Any], *, poison: int
 
 
 def _write(buf: bytearray, fl: TypeLayout, off: int, value: Any) -> None:
+    import numpy as np
+
     t = fl.type
     if isinstance(t, Array) and isinstance(_base(t), Struct):
         for i in range(t.length):
@@ -452,6 +458,8 @@ def unpack_cbuffer(layout: BufferLayout, data: bytes) -> dict[str, Any]:
 
 
 def _read(mv: memoryview, fl: TypeLayout, off: int) -> Any:
+    import numpy as np
+
     t = fl.type
     if isinstance(t, Array) and isinstance(_base(t), Struct):
         return [_read(mv, fl.element, off + i * fl.array_stride) for i in range(t.length)]
@@ -473,6 +481,8 @@ def _read(mv: memoryview, fl: TypeLayout, off: int) -> Any:
 
 
 def _canonical(a: np.ndarray, kind: ScalarKind) -> np.ndarray:
+    import numpy as np
+
     from hlslc.values import dtype_of
 
     # np.array, not np.ascontiguousarray: the latter turns 0-d scalars into shape (1,).
@@ -483,4 +493,6 @@ def _canonical(a: np.ndarray, kind: ScalarKind) -> np.ndarray:
 
 def float_bits(x: float) -> int:
     """The IEEE-754 binary32 bit pattern of x (for tests and diagrams)."""
+    import struct as _struct
+
     return _struct.unpack("<I", _struct.pack("<f", x))[0]

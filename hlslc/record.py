@@ -17,6 +17,10 @@ Fields are the class's annotations (inherited fields first).  A class whose body
 `class Var(Record, eq=False)` keeps identity equality and hashing; `frozen=False` makes a
 mutable record (not hashable unless `eq=False`), for the lowerer's symbol tables.
 `replace(obj, **changes)` and `fields(obj)` stand in for their `dataclasses` namesakes.
+Annotations marked `ClassVar[...]` are class attributes, not fields; a `__post_init__`
+method runs after the fields are set (as in dataclasses).  Needs Python 3.11+
+(`CodeType.replace(co_qualname=...)`), as pyproject.toml declares; tests/test_record.py pins
+each behaviour against `dataclasses`.
 """
 
 from __future__ import annotations
@@ -35,6 +39,7 @@ class _Field:
 
 
 _MISSING = object()
+_CLASSVAR = ("ClassVar", "typing.ClassVar")
 
 
 def field(*, default: object = _MISSING, default_factory=None, compare: bool = True,
@@ -57,7 +62,9 @@ class _RecordMeta(type):
         specs = dict(inherited)  # inherited fields first; a redefined one keeps its place
         slots = []
         for fname, ann in ns.get("__annotations__", {}).items():
-            if isinstance(ann, str) and ann.startswith("ClassVar"):
+            # `ClassVar[...]`, as a string (`from __future__ import annotations`, which every
+            # hlslc module uses) or as the typing object (a module without that import)
+            if (ann if isinstance(ann, str) else repr(ann)).startswith(_CLASSVAR):
                 continue
             value = ns.pop(fname, _MISSING)
             if fname not in inherited:
@@ -79,6 +86,21 @@ class _RecordMeta(type):
         if "__init__" not in ns:
             ns["__init__"] = _lazy_init
         return type.__new__(mcls, name, bases, ns)
+
+    @property
+    def __signature__(cls):
+        """What `inspect.signature(cls)` shows: the parameters of the generated `__init__`
+        (made now if no instance was made yet: the lazy stub takes `*args, **kwargs`)."""
+        import inspect
+
+        for klass in cls.__mro__:
+            init = klass.__dict__.get("__init__")
+            if init is _lazy_init:
+                klass.__init__ = _make_init(klass)
+            if init is not None:
+                break
+        sig = inspect.signature(cls.__init__)
+        return sig.replace(parameters=tuple(sig.parameters.values())[1:])
 
 
 class Record(metaclass=_RecordMeta):
@@ -144,15 +166,19 @@ def _make_init(cls: type) -> object:
            for f in names[len(names) - len(defaults):]):
         raise TypeError(f"{cls.__name__}: a field without a default follows one with a default")
     init = _renamed_template(cls.__name__, names, defaults)
-    if not factories:
+    post_init = getattr(cls, "__post_init__", None)
+    if not factories and post_init is None:
         return init
 
-    # A field left out gets _MISSING from the template, then a fresh value from its factory.
+    # A field left out gets _MISSING from the template, then a fresh value from its factory;
+    # then `__post_init__` runs, as in dataclasses.
     def __init__(self, *args: object, **kwargs: object) -> None:
         init(self, *args, **kwargs)
         for fname, factory in factories:
             if getattr(self, fname) is _MISSING:
                 _set(self, fname, factory())
+        if post_init is not None:
+            post_init(self)
 
     __init__.__qualname__ = f"{cls.__name__}.__init__"
     __init__.__wrapped__ = init  # inspect.signature shows the real parameters
@@ -160,25 +186,42 @@ def _make_init(cls: type) -> object:
 
 
 def _template(n: int):
-    code = _TEMPLATES.get(n)
-    if code is None:
-        names = [f"f{i}" for i in range(n)]
-        body = "".join(f"    _set(self, {name!r}, {name})\n" for name in names) or "    pass\n"
-        src = f"def __init__(self{''.join(', ' + name for name in names)}):\n{body}"
-        namespace: dict = {}
-        exec(compile(src, "<record template>", "exec"), _GLOBALS, namespace)  # noqa: S102
-        code = _TEMPLATES[n] = namespace["__init__"].__code__
-    return code
+    """The template for `n` fields, named `__init__`, and whether its constants are exactly
+    (None, 'f0', ..., 'f{n-1}') -- then renaming replaces them by position."""
+    ready = _READY.get(n)
+    if ready is None:
+        code = _TEMPLATES.get(n)
+        if code is None:
+            names = [f"f{i}" for i in range(n)]
+            body = "".join(f"    _set(self, {name!r}, {name})\n" for name in names) or "    pass\n"
+            src = f"def __init__(self{''.join(', ' + name for name in names)}):\n{body}"
+            namespace: dict = {}
+            exec(compile(src, "<record template>", "exec"), _GLOBALS, namespace)  # noqa: S102
+            code = namespace["__init__"].__code__
+        code = code.replace(co_name="__init__", co_qualname="__init__")  # once per count
+        positional = code.co_consts == (None, *(f"f{i}" for i in range(n)))
+        ready = _READY[n] = (code, positional)
+    return ready
+
+
+_READY: dict[int, tuple] = {}
 
 
 def _renamed_template(name: str, names: tuple[str, ...], defaults: tuple) -> object:
-    code = _template(len(names))
-    renamed = {f"f{i}": real for i, real in enumerate(names)}
-    code = code.replace(
-        co_varnames=("self",) + names + code.co_varnames[len(names) + 1:],
-        co_consts=tuple(renamed.get(c, c) if isinstance(c, str) else c for c in code.co_consts),
-        co_name="__init__", co_qualname=f"{name}.__init__")
-    return FunctionType(code, _GLOBALS, "__init__", defaults or None)
+    # Only the parameter names and the attribute-name constants change per class (replacing
+    # co_name/co_qualname too would triple the cost: they are set once per template above,
+    # and the function's own __qualname__ is what messages show).
+    code, positional = _template(len(names))
+    if positional:
+        consts = (None, *names)
+    else:  # another compiler's constant layout: rename by value
+        renamed = {f"f{i}": real for i, real in enumerate(names)}
+        consts = tuple(renamed.get(c, c) if isinstance(c, str) else c for c in code.co_consts)
+    code = code.replace(co_varnames=("self",) + names + code.co_varnames[len(names) + 1:],
+                        co_consts=consts)
+    init = FunctionType(code, _GLOBALS, "__init__", defaults or None)
+    init.__qualname__ = f"{name}.__init__"
+    return init
 
 
 # --- the templates (generated; keep the pattern) ---

@@ -12,6 +12,9 @@ lists, NumPy arrays, dicts for structs -- and may address parts with keys such a
 * a struct -> a dict field -> canonical value (in field order);
 * an array of structs -> a list (nested lists for more dimensions) of such dicts.
 
+NumPy is imported by the functions that make values, not by this module: the type helpers
+(`canonical_shape`) serve the compile path, which never imports NumPy (tests/test_startup.py).
+
 Invariants: every component is given exactly once (or, with `partial=True`, at most once, the
 rest zero); nothing is silently converted across kinds (a float for an int member must be
 integral and in range; bools take bool or 0/1); errors are `ValueError`s that name the member
@@ -22,9 +25,6 @@ from __future__ import annotations
 
 import re
 from collections.abc import Mapping, Sequence
-from typing import Any
-
-import numpy as np
 
 from hlslc.ir.types import (
     Array,
@@ -38,13 +38,19 @@ from hlslc.ir.types import (
     value_shape,
 )
 
-_DTYPE = {
-    ScalarKind.BOOL: np.dtype(np.bool_),
-    ScalarKind.INT: np.dtype(np.int32),
-    ScalarKind.UINT: np.dtype(np.uint32),
-    ScalarKind.HALF: np.dtype(np.float32),
-    ScalarKind.FLOAT: np.dtype(np.float32),
-    ScalarKind.DOUBLE: np.dtype(np.float64),
+TYPE_CHECKING = False  # (not typing's: importing typing costs milliseconds)
+if TYPE_CHECKING:
+    from typing import Any
+
+    import numpy as np
+
+_DTYPE = {  # NumPy dtype names: np.dtype(name), once NumPy is imported
+    ScalarKind.BOOL: "bool",
+    ScalarKind.INT: "int32",
+    ScalarKind.UINT: "uint32",
+    ScalarKind.HALF: "float32",
+    ScalarKind.FLOAT: "float32",
+    ScalarKind.DOUBLE: "float64",
 }
 
 _TOKEN = re.compile(r"\s*(?:([A-Za-z_][A-Za-z_0-9]*)|\[\s*(\d+)\s*\]|(\.))")
@@ -52,7 +58,9 @@ _TOKEN = re.compile(r"\s*(?:([A-Za-z_][A-Za-z_0-9]*)|\[\s*(\d+)\s*\]|(\.))")
 
 def dtype_of(kind: ScalarKind) -> np.dtype:
     """The canonical NumPy dtype of a scalar kind."""
-    return _DTYPE[kind]
+    import numpy as np
+
+    return np.dtype(_DTYPE[kind])
 
 
 def canonical_shape(t: Type) -> tuple[int, ...]:
@@ -62,9 +70,9 @@ def canonical_shape(t: Type) -> tuple[int, ...]:
 
 def zero_value(t: Type) -> Any:
     """The canonical all-zero value of `t`."""
-    base = t
-    while isinstance(base, Array):
-        base = base.element
+    import numpy as np
+
+    base = array_base(t)
     if isinstance(base, Struct):
         if isinstance(t, Array):
             return [zero_value(t.element) for _ in range(t.length)]
@@ -92,11 +100,11 @@ class _Num:
     """A numeric member or element range: values plus a mask of which elements were given."""
 
     def __init__(self, t: Type, path: str) -> None:
-        self.dims: tuple[int, ...] = ()
-        base = t
-        while isinstance(base, Array):
-            self.dims += (base.length,)
-            base = base.element
+        import numpy as np
+
+        base = array_base(t)
+        shape = value_shape(t)
+        self.dims = shape[:len(shape) - len(value_shape(base))]  # the array dimensions
         self.base = base
         self.kind = _kind(base)
         self.path = path
@@ -119,9 +127,7 @@ class _StructArray:
 
 
 def _node(t: Type, path: str):
-    base = t
-    while isinstance(base, Array):
-        base = base.element
+    base = array_base(t)
     if isinstance(base, Struct):
         return _StructArray(t, path) if isinstance(t, Array) else _Struct(t, path)
     if isinstance(base, (Scalar, Vector, Matrix)):
@@ -159,6 +165,8 @@ def _parse_key(key: str, what: str) -> list[str | int]:
 
 def _assign(node, tokens: list[str | int], value: Any, path: str, what: str) -> None:
     if isinstance(node, _Num):
+        import numpy as np
+
         idx = []
         for tok in tokens:
             if isinstance(tok, str):
@@ -225,6 +233,8 @@ def _base_name(t: Type) -> str:
 
 def _convert(value: Any, kind: ScalarKind, shape: tuple[int, ...], path: str, base: Type,
              what: str) -> np.ndarray:
+    import numpy as np
+
     expect = f"{what} '{path}' expects {base} values of shape {_shape_text(shape)}"
     try:
         arr = np.asarray(value)
@@ -254,6 +264,8 @@ def _first_missing(node) -> tuple[str, str] | None:
     if isinstance(node, _Num):
         if node.given.all():
             return None
+        import numpy as np
+
         idx = tuple(int(i) for i in np.argwhere(~node.given)[0]) if node.dims else ()
         path = node.path + "".join(f"[{i}]" for i in idx)
         shape = node.value[idx].shape

@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from reference.oracles import MAX_LIGHTS
+from hlslc.reference.oracles import MAX_LIGHTS
 
 # The C++ Light defaults from the seed notes; unused gLights entries hold these.
 DEFAULT_LIGHT = {

@@ -79,8 +79,8 @@ def test_names_kept_and_reflection():
 
 @pytest.mark.gl
 def test_reference_scene_matches_float64_oracle():
-    from reference import oracles
-    from reference.scene import reference_scene
+    from hlslc.reference import oracles
+    from hlslc.reference.scene import reference_scene
 
     sc = reference_scene(160, 120)
     vs = compile_entry("Default.hlsl", "VS", {})

@@ -14,8 +14,8 @@ import pytest
 
 from hlslc.bench.numpy_bench import scene
 from hlslc.compiler import Options, compile_file, compile_source
+from hlslc.reference import oracles
 from hlslc.run.np import load_function
-from reference import oracles
 
 
 def _fn(src, name="f", **kw):

@@ -16,8 +16,8 @@ import pytest
 
 from hlslc.bench.numpy_bench import lanes, scene
 from hlslc.compiler import Options, compile_file
+from hlslc.reference import oracles
 from hlslc.run.np import load_function
-from reference import oracles
 
 COUNTS = [(3, 0, 0), (1, 4, 4), (0, 2, 1)]
 N = 4096

@@ -3,7 +3,8 @@ Lark running grammar.lark itself: same trees (spans included), same diagnostics.
 
 Lark is the independent implementation here: the tables are generated from Lark's analysis,
 but the lexer, the LALR driver and the child shaping are ours, so every difference between
-the two paths is a bug in ours (or stale tables, which the first test catches).
+the two paths is a bug in ours (or stale tables, which the first tests catch: they compare
+the committed tables with what the installed Lark computes, whatever its version).
 """
 
 from __future__ import annotations
@@ -26,11 +27,43 @@ from hlslc.source import OriginMap, SourceFile
 ROOT = Path(__file__).resolve().parent.parent
 
 
+_BUILT: dict = {}
+
+
+def _built() -> dict:
+    """Lark's analysis of grammar.lark now (once per session: it takes a second)."""
+    if not _BUILT:
+        _BUILT.update(gen_tables.build())
+    return _BUILT
+
+
 def test_committed_tables_are_up_to_date():
-    expected = gen_tables.generate()
+    stale = gen_tables.stale_tables(_tables, _built())
+    assert stale == [], f"stale tables {stale}: run python -m hlslc.front.gen_tables"
     committed = gen_tables.OUTPUT_PATH.read_text(encoding="utf-8")
     assert committed.startswith(gen_tables.HEADER)
-    assert committed == expected, "stale: run python -m hlslc.front.gen_tables"
+    assert committed == gen_tables.render(_built())  # and written as gen_tables writes them
+
+
+def test_tables_do_not_depend_on_the_lark_version_string(monkeypatch):
+    import lark
+
+    assert not hasattr(_tables, "LARK_VERSION")
+    monkeypatch.setattr(lark, "__version__", "99.0.0")
+    assert gen_tables.stale_tables(_tables, gen_tables.build()) == []
+
+
+def test_a_changed_table_or_grammar_is_reported_by_name():
+    changed = type(sys)("changed_tables")
+    vars(changed).update({k: v for k, v in vars(_tables).items() if k.isupper()})
+    first, *rest = _tables.STATES
+    changed.STATES = ((first[0], tuple(c + 1 for c in first[1])), *rest)
+    assert gen_tables.stale_tables(changed, _built()) == ["STATES"]
+    changed.STATES = _tables.STATES
+    changed.EXTRA_TABLE = ()
+    assert gen_tables.stale_tables(changed, _built()) == ["EXTRA_TABLE"]
+    edited = dict(_built(), GRAMMAR_SHA256=gen_tables.grammar_sha256(b"edited"))
+    assert gen_tables.stale_tables(_tables, edited) == ["GRAMMAR_SHA256"]
 
 
 def test_tables_hash_is_the_grammar_file_hash():
@@ -262,7 +295,7 @@ def _small():
     return text, om
 
 
-def test_stale_tables_fall_back_to_lark_silently(tmp_path, monkeypatch):
+def test_stale_tables_are_an_error_not_a_switch_to_lark(tmp_path, monkeypatch):
     edited = tmp_path / "grammar.lark"
     edited.write_text(Path(P.GRAMMAR_PATH).read_text(encoding="utf-8") + "\n// edited\n",
                       encoding="utf-8")
@@ -270,11 +303,19 @@ def test_stale_tables_fall_back_to_lark_silently(tmp_path, monkeypatch):
     monkeypatch.setattr(P, "_TABLES_FRESH", None)
     monkeypatch.setattr(P, "_LARK", None)
     monkeypatch.delenv("HLSLC_PARSER", raising=False)
-    assert P._fresh_tables() is None
-    diags = Diagnostics()
-    tu = P.parse(*_small(), diags)
-    assert tu.decls[0].name == "f" and not diags.items
-    assert P._LARK is not None  # the Lark path ran (on the edited grammar)
+    with pytest.raises(P.StaleTables, match="run python -m hlslc.front.gen_tables"):
+        P.parse(*_small(), Diagnostics())
+    assert P._LARK is None  # Lark was not built behind the user's back
+    # HLSLC_PARSER=lark is the one way to run the (edited) grammar without tables
+    monkeypatch.setenv("HLSLC_PARSER", "lark")
+    assert P.parse(*_small(), Diagnostics()).decls[0].name == "f"
+
+
+def test_check_command_names_the_stale_tables(monkeypatch, capsys):
+    assert gen_tables.main(["--check"]) == 0
+    monkeypatch.setattr(gen_tables, "build", lambda: dict(_built(), START_STATE=1))
+    assert gen_tables.main(["--check"]) == 1
+    assert "START_STATE differ" in capsys.readouterr().err
 
 
 def test_fresh_tables_are_used_and_env_forces_lark(monkeypatch):

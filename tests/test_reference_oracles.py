@@ -16,9 +16,9 @@ import subprocess
 import numpy as np
 import pytest
 
-from reference import REFERENCE_DIR, SHADERS
-from reference import oracles as o
-from reference import scene as sc
+from hlslc.reference import REFERENCE_DIR, SHADERS
+from hlslc.reference import oracles as o
+from hlslc.reference import scene as sc
 
 RNG_SEED = 20261213
 

@@ -2,7 +2,7 @@
 besides the fallback path in parser.py).
 
     python -m hlslc.front.gen_tables           # rewrite _tables.py
-    python -m hlslc.front.gen_tables --check   # exit 1 if _tables.py is stale
+    python -m hlslc.front.gen_tables --check   # exit 1 if _tables.py is stale (names the tables)
 
 Lark analyses the grammar exactly as parser.build_lark configures it (LALR, contextual lexer,
 our postlexer's always-accepted terminals, maybe_placeholders), and this module writes down
@@ -19,9 +19,12 @@ Lark:
 - per state, the terminals Lark's contextual lexer names as "expected" when no terminal of
   that state matches (keywords folded into IDENT are not among them).
 
-Invariants of the output: a pure function of grammar.lark, the Lark version and build.py's
-postlexer/builder; deterministic (sorted, canonical numbering); keyed by GRAMMAR_SHA256 so
-parser.py can tell when grammar.lark changed after generation.
+Invariants of the output: a pure function of grammar.lark and build.py's postlexer/builder,
+through the installed Lark's analysis; deterministic (sorted, canonical numbering); keyed by
+GRAMMAR_SHA256 so parser.py can tell when grammar.lark changed after generation (it then
+refuses to run: a stale table is an error, never a silent switch to Lark).  The Lark version is
+not recorded: `stale_tables` compares the tables themselves with what this Lark computes, so
+any Lark release that pyproject allows passes as long as its analysis is the same.
 """
 
 from __future__ import annotations
@@ -88,7 +91,6 @@ def _rule_shapes(lark_obj, rules, builder_cls):
 
 def build() -> dict:
     """Run Lark's analysis and collect everything _tables.py records."""
-    import lark
     from lark.parsers.lalr_analysis import Shift
 
     from hlslc.front import build, parser
@@ -165,7 +167,6 @@ def build() -> dict:
 
     return {
         "GRAMMAR_SHA256": grammar_sha256(grammar),
-        "LARK_VERSION": lark.__version__,
         "ALWAYS_ACCEPT": always,
         "START_STATE": 0,
         "END_STATE": index[end],
@@ -222,14 +223,28 @@ def generate() -> str:
     return render(build())
 
 
+def stale_tables(tables, data: dict | None = None) -> list[str]:
+    """The names of the tables in module `tables` (the committed _tables) that differ from
+    what Lark computes for grammar.lark now (`data`, from `build()`); [] when all agree."""
+    data = build() if data is None else data
+    missing = object()
+    names = [name for name, value in data.items() if getattr(tables, name, missing) != value]
+    extra = [name for name in vars(tables) if name.isupper() and name not in data]
+    return names + extra
+
+
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
-    text = generate()
+    data = build()
+    text = render(data)
     current = OUTPUT_PATH.read_text(encoding="utf-8") if OUTPUT_PATH.exists() else ""
     if "--check" in args:
-        if text != current:
-            print(f"{OUTPUT_PATH} is stale: run python -m hlslc.front.gen_tables",
-                  file=sys.stderr)
+        from hlslc.front import _tables
+
+        stale = stale_tables(_tables, data)
+        if stale:
+            print(f"{OUTPUT_PATH} is stale ({', '.join(stale)} differ): run "
+                  "python -m hlslc.front.gen_tables", file=sys.stderr)
             return 1
         return 0
     if text != current:

@@ -11,9 +11,10 @@ How it works (the modules, in order):
   terminals, the LALR table, how each rule's children reach the builder); lexer.py and
   lalr.py run those tables the way Lark's contextual lexer and LALR parser would.  A process
   pays about 3 ms to set that up and never imports Lark.  When grammar.lark no longer matches
-  the tables' hash (edited, not regenerated), or with HLSLC_PARSER=lark, Lark itself runs the
-  grammar instead (its analysis cached on disk in the user cache dir); both paths give the
-  same trees and the same diagnostics (tests/test_parser_tables.py).
+  the tables' hash (edited, not regenerated), parsing fails with `StaleTables` (an internal
+  error naming the fix), never silently switching paths.  With HLSLC_PARSER=lark, Lark itself
+  runs the grammar instead (its analysis cached on disk in the user cache dir); both paths
+  give the same trees and the same diagnostics (tests/test_parser_tables.py).
 - build.py holds what runs during a parse: the postlexer (`TypeNames`, which tells type
   names from other identifiers so the LALR(1) grammar needs no backtracking) and the
   builder, which makes each AST node at its reduction (lalr.Parser, or Lark with the
@@ -57,8 +58,9 @@ GRAMMAR_PATH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "grammar
 # The table path (the default): _tables.py, generated from grammar.lark by gen_tables, is run
 # by lexer.Lexer and lalr.Parser; a process pays ~3 ms to set it up and never imports Lark.
 # The Lark path: Lark compiles grammar.lark itself (tens of ms even with its disk cache).  It
-# is used when the tables are stale (grammar.lark edited since they were generated: the
-# tables' hash differs) or when HLSLC_PARSER=lark; tests run both and compare.
+# runs only when HLSLC_PARSER=lark (grammar work; tests run both paths and compare).  Tables
+# older than grammar.lark (its hash differs) are an error, not a reason to switch paths: a
+# silent switch would hide a stale build and cost every process ~90 ms.
 
 _POSTLEX = TypeNames()
 _BUILDER = Builder()
@@ -105,9 +107,12 @@ def _table_path() -> _Tables:
     return _TABLES
 
 
-def _fresh_tables() -> _Tables | None:
-    """The table path, or None when _tables.py does not match grammar.lark (silently: the
-    Lark path then gives the same results, only slower)."""
+class StaleTables(RuntimeError):
+    """_tables.py does not match grammar.lark: a build error, not the user's (exit 3)."""
+
+
+def _fresh_tables() -> _Tables:
+    """The table path; `StaleTables` when _tables.py does not match grammar.lark."""
     global _TABLES_FRESH
     if _TABLES_FRESH is None:
         try:
@@ -121,7 +126,10 @@ def _fresh_tables() -> _Tables | None:
             except OSError:
                 digest = None  # no grammar to compare with: trust the tables
             _TABLES_FRESH = digest in (None, _tables.GRAMMAR_SHA256)
-    return _table_path() if _TABLES_FRESH else None
+    if not _TABLES_FRESH:
+        raise StaleTables(f"{os.path.dirname(GRAMMAR_PATH)}/_tables.py does not match "
+                          "grammar.lark: run python -m hlslc.front.gen_tables")
+    return _table_path()
 
 
 class _LarkPostLex:
@@ -189,10 +197,9 @@ def _get_lark():
 
 def parse(text: str, origin: OriginMap, diags: Diagnostics) -> ast.TranslationUnit:
     """Parse preprocessed `text`; spans come from `origin`.  Raises CompileError on error."""
-    tables = _fresh_tables() if os.environ.get("HLSLC_PARSER") != "lark" else None
-    if tables is None:
+    if os.environ.get("HLSLC_PARSER") == "lark":
         return parse_with(_get_lark(), text, origin, diags)
-    return _run(text, origin, diags, tables, None)
+    return _run(text, origin, diags, _fresh_tables(), None)
 
 
 def parse_with(parser, text: str, origin: OriginMap,

@@ -1,9 +1,16 @@
-"""The `hlslc` command: argument parsing and the error boundary.
+"""The `hlslc` command: argument parsing, dispatch, and the error boundary.
 
 Flags follow dxc (`-E -T -D -I -o`).  Exit codes: 0 success (warnings allowed), 1 errors in the
 input, 2 a bad command line (argparse's own convention), 3 an internal error.  No Python
 traceback ever reaches the user: `main` catches everything at this one boundary.
-Each subcommand's work lives in its stage's module; this file only wires arguments to it.
+Each subcommand's work is a `cmd_NAME` function in `hlslc.commands` (or beside its package's
+code: conform, render; COMMANDS says where); this file only parses arguments and dispatches.
+Nothing imports this module but the entry points (`hlslc`, the `__main__` modules, and tests
+driving `main`).
+
+Start-up: a plain `compile` command line is read without argparse (`_plain_compile_args`),
+and otherwise only the named subcommand's options are added to the parser; a command's module
+is imported only when it runs.
 """
 
 from __future__ import annotations
@@ -13,7 +20,8 @@ import os
 import sys
 
 from hlslc import __version__
-from hlslc.compiler import Options, stage_of_profile
+from hlslc.commands.common import UsageError, resolve
+from hlslc.commands.compile import TARGETS
 from hlslc.diagnostics import CompileError
 
 TYPE_CHECKING = False  # (not typing's: importing typing costs milliseconds)
@@ -74,30 +82,17 @@ def _ngettext(singular: str, plural: str, n: int) -> str:
 
 BUG_REPORT = "hlslc: internal error; please report it with the input that caused it"
 
-# --target NAME -> "module:function" taking (module, args) and returning the output text.
-TARGETS = {
-    "ir": "hlslc.ir.printer:dump_for_cli",
-    "glsl": "hlslc.back.glsl:emit_for_cli",
-    "numpy": "hlslc.back.numpy:emit_for_cli",
-}
-
-# subcommand -> "module:function" taking args and returning an exit code.
+# subcommand -> "module:function" taking args and returning an exit code; one line each.
 COMMANDS = {
-    "compile": "hlslc.cli:cmd_compile",
-    "layout": "hlslc.layout_cli:cmd_layout",
-    "eval": "hlslc.run.evaluate:cmd_eval",
-    "bench": "hlslc.bench:cmd_bench",
+    "compile": "hlslc.commands.compile:cmd_compile",
+    "layout": "hlslc.commands.layout:cmd_layout",
+    "eval": "hlslc.commands.evaluate:cmd_eval",
+    "bench": "hlslc.commands.bench:cmd_bench",
+    "render": "hlslc.scene.command:cmd_render",
+    "conform": "hlslc.conform.cli:cmd_conform",
+    "check": "hlslc.commands.check:cmd_check",
+    "accuracy": "hlslc.commands.accuracy:cmd_accuracy",
 }
-
-
-class UsageError(Exception):
-    """A bad command line found after argparse (exit 2)."""
-
-
-def _resolve(spec: str):
-    mod, _, fn = spec.partition(":")
-    __import__(mod)  # not importlib.import_module: importing importlib costs ~0.2 ms
-    return getattr(sys.modules[mod], fn)
 
 
 # The options of `compile` and the source options it shares with `layout` and `eval`, as data
@@ -127,6 +122,11 @@ _COMPILE_OPTIONS = (
                            help="GLSL: map D3D clip-space depth [0,1] to GL's [-1,1]")),
     ("--fp", dict(dest="fp", choices=("d3d", "ieee"), default="d3d",
                   help="NumPy: floating-point rules of the emitted code")),
+    ("--stable", dict(dest="stable", action="store_true",
+                      help="guard the numerical hazards (docs/stability.md)")),
+    ("--fast", dict(dest="fast", metavar="NAMES",
+                    help="accuracy-for-speed rewrites: pow,rsqrt,halfvec or all "
+                         "(docs/accuracy.md)")),
 )
 
 
@@ -221,9 +221,22 @@ def _eval_options(ev: argparse.ArgumentParser) -> None:
     ev.add_argument("-o", dest="output", required=True, metavar="OUT.npz")
     ev.add_argument("--dtype", choices=("float16", "float32", "float64"), default="float32")
     ev.add_argument("--fp", choices=("d3d", "ieee"), default="d3d")
+    ev.add_argument("--stable", action="store_true",
+                    help="guard the numerical hazards (docs/stability.md)")
+    ev.add_argument("--fast", metavar="NAMES",
+                    help="accuracy-for-speed rewrites: pow,rsqrt,halfvec or all "
+                         "(docs/accuracy.md)")
     ev.add_argument("--time", action="store_true", help="print the best evaluation time")
     ev.add_argument("--repeat", type=int, default=1, metavar="K")
     ev.add_argument("--force", action="store_true", help="overwrite an existing output file")
+
+
+def _check_options(c: argparse.ArgumentParser) -> None:
+    _add_source_options(c)
+    c.add_argument("-E", dest="entry", help="entry point function")
+    c.add_argument("-T", dest="profile", help="profile: vs_5_0, ps_5_0, ...")
+    c.add_argument("--hazards", action="store_true",
+                   help="list where the shader can produce NaN/inf (docs/stability.md)")
 
 
 def _bench_options(b: argparse.ArgumentParser) -> None:
@@ -232,12 +245,18 @@ def _bench_options(b: argparse.ArgumentParser) -> None:
     b.add_argument("--out", default=None, help="results folder (default: docs/)")
 
 
-# subcommand -> (its line in `hlslc --help`, the function adding its options); in COMMANDS order
+# subcommand -> (its line in `hlslc --help`, the function adding its options, or the
+# "module:function" naming one, imported only when that subcommand's options are needed); in
+# COMMANDS order, one line each.
 _SUBCOMMANDS = {
     "compile": ("translate one entry point", _compile_options),
     "layout": ("reflect cbuffer layouts", _layout_options),
     "eval": ("run one function over a batch of lanes", _eval_options),
     "bench": ("run the benchmarks and write docs/performance.md", _bench_options),
+    "render": ("render a scene on GL or NumPy", "hlslc.scene.command:add_options"),
+    "conform": ("run the conformance suite", "hlslc.conform.cli:add_options"),
+    "check": ("report where a shader can produce NaN/inf", _check_options),
+    "accuracy": ("measure accuracy against time", "hlslc.commands.accuracy:add_options"),
 }
 
 
@@ -267,7 +286,7 @@ def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
     for name, (help_line, add_options) in _SUBCOMMANDS.items():
         p = sub.add_parser(name, help=help_line, formatter_class=_Formatter)
         if everything or name == wanted:
-            add_options(p)
+            (resolve(add_options) if isinstance(add_options, str) else add_options)(p)
     return parser
 
 
@@ -281,56 +300,6 @@ def _named_command(argv: list[str]) -> str | None:
             continue
         return arg if arg in _SUBCOMMANDS else None
     return None
-
-
-def options_from_args(args: argparse.Namespace) -> Options:
-    defines: dict[str, str | None] = {}
-    for d in args.defines:
-        name, eq, value = d.partition("=")
-        if not name.isidentifier():
-            raise UsageError(f"-D {d}: '{name}' is not a macro name")
-        defines[name] = value if eq else None
-    profile = getattr(args, "profile", None)
-    if profile is not None and stage_of_profile(profile) is None:
-        raise UsageError(f"-T {profile}: unknown profile (expected vs_5_0, ps_5_0, cs_5_0, "
-                         "with _5_1 or _6_0.._6_8 also accepted)")
-    return Options(
-        defines=defines,
-        undefines=list(args.undefines),
-        include_dirs=list(args.include_dirs),
-        allow_any_include=args.allow_any_include,
-        entry=getattr(args, "entry", None),
-        profile=profile,
-        default_major=args.major or "column",
-    )
-
-
-def write_output(path: str | None, text: str, inputs: tuple[str, ...] = ()) -> None:
-    """Write `text` to `path`, or stdout when path is None or '-'.  Never over one of the
-    `inputs` (`hlslc compile a.hlsl -o a.hlsl` would lose the shader)."""
-    if path is None or path == "-":
-        sys.stdout.write(text)
-        return
-    for source in inputs:
-        if os.path.exists(path) and os.path.exists(source) and os.path.samefile(path, source):
-            raise UsageError(f"-o {path}: refusing to overwrite the input file '{source}'")
-    with open(path, "w", encoding="utf-8") as fh:
-        fh.write(text)
-
-
-def cmd_compile(args: argparse.Namespace) -> int:
-    from hlslc.compiler import compile_file
-
-    options = options_from_args(args)
-    if args.target != "ir" and (options.entry is None or options.profile is None):
-        raise UsageError(f"--target {args.target} needs an entry point (-E) and profile (-T)")
-    if (options.entry is None) != (options.profile is None):
-        raise UsageError("-E and -T go together")
-    compiled = compile_file(args.file, options)
-    compiled.diagnostics.print()
-    text = _resolve(TARGETS[args.target])(compiled.module, args)
-    write_output(args.output, text, compiled.sources)
-    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -362,7 +331,7 @@ def _main(argv: list[str] | None) -> int:
         except SystemExit as exc:  # argparse: --help/--version exit 0, bad usage exits 2
             return int(exc.code or 0)
     try:
-        return int(_resolve(COMMANDS[args.command])(args) or 0)
+        return int(resolve(COMMANDS[args.command])(args) or 0)
     except UsageError as exc:
         print(f"hlslc: error: {exc}", file=sys.stderr)
         return 2

@@ -1,4 +1,4 @@
-"""The pipeline in one place: source -> preprocess -> parse -> lower -> IR module.
+"""The pipeline in one place: source -> preprocess -> parse -> lower -> order -> IR module.
 
 Everything a command or a test needs to turn HLSL into a checked `ir.Module` goes through
 `compile_file` / `compile_source`; backends take the module from here.  Errors in the input
@@ -11,8 +11,8 @@ import os
 
 from hlslc.diagnostics import CompileError, Diagnostics
 from hlslc.ir.nodes import Module
-from hlslc.record import Record, field
-from hlslc.source import SourceFile
+from hlslc.record import Record, field, replace
+from hlslc.source import SourceFile, read_source
 
 # Profiles dxc accepts for the stages we support: vs_5_0, ps_5_1, cs_6_6, ...
 _STAGES = ("vs", "ps", "cs")
@@ -49,39 +49,6 @@ class Compiled(Record, frozen=False):
     sources: tuple[str, ...] = ()  # the files read: the source, then its includes
 
 
-def read_source(path: str, diags: Diagnostics) -> SourceFile:
-    """Read a file as UTF-8 (BOM allowed); binary or undecodable input is an error."""
-    try:
-        with open(path, "rb") as fh:
-            data = fh.read()
-    except OSError as exc:
-        raise diags.fatal(f"cannot open '{path}': {exc.strerror or exc}", None) from None
-    return decode_source(path, data, diags)
-
-
-def decode_source(path: str, data: bytes, diags: Diagnostics) -> SourceFile:
-    if data.startswith(b"\xef\xbb\xbf"):
-        data = data[3:]
-    if b"\x00" in data:
-        line = data[: data.index(b"\x00")].count(b"\n") + 1
-        placeholder = SourceFile(path, "")
-        from hlslc.source import Span
-
-        raise diags.fatal("file looks binary (contains a NUL byte)", Span(placeholder, line, 1))
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        line = data[: exc.start].count(b"\n") + 1
-        col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
-        from hlslc.source import Span
-
-        raise diags.fatal(
-            f"file is not valid UTF-8 (byte 0x{data[exc.start]:02x})",
-            Span(SourceFile(path, ""), line, col),
-        ) from None
-    return SourceFile(path, text.replace("\r\n", "\n").replace("\r", "\n"))
-
-
 def compile_source(
     text: str, path: str = "<string>", options: Options | None = None
 ) -> Compiled:
@@ -97,6 +64,7 @@ def compile_file(path: str, options: Options | None = None) -> Compiled:
 def _compile(source: SourceFile, options: Options, diags: Diagnostics | None = None) -> Compiled:
     from hlslc.front.lower import lower
     from hlslc.front.parser import parse
+    from hlslc.passes.reachable import callees_first
     from hlslc.preprocess import preprocess
 
     diags = diags or Diagnostics()
@@ -117,6 +85,10 @@ def _compile(source: SourceFile, options: Options, diags: Diagnostics | None = N
         tu, diags, entry=options.entry, stage=options.stage, default_major=options.default_major
     )
     diags.check()
+    # The IR's order invariant (callees first, only what the entry reaches) is a call-graph
+    # pass over the checked module, so it runs here rather than inside the front end.
+    roots = (module.entry,) if module.entry is not None else None
+    module = replace(module, functions=tuple(callees_first(module.functions, roots)))
     return Compiled(module, diags, (source.path, *pre.includes))
 
 

@@ -5,6 +5,11 @@ wrote (or an included one), a 1-based line and column, and, when the text came o
 the span of the macro invocation it was expanded from.  The preprocessor produces an
 `OriginMap` from offsets in its output to such spans; the parser asks that map for the span of
 every node, so nothing after the preprocessor ever sees preprocessed coordinates.
+
+`read_source`/`decode_source` are the one way bytes become a `SourceFile` (the main file and
+every #include): UTF-8 with an optional BOM, newlines normalized to '\n'; NUL bytes or
+undecodable input are a fatal diagnostic at the offending line and column.  This module imports
+no other stage (the diagnostics sink is passed in), so every stage may import it.
 """
 
 from __future__ import annotations
@@ -13,6 +18,10 @@ import re
 from bisect import bisect_right
 
 from hlslc.record import Record, field
+
+TYPE_CHECKING = False  # (not typing's: importing typing costs milliseconds)
+if TYPE_CHECKING:
+    from hlslc.diagnostics import Diagnostics
 
 _NEWLINE = re.compile("\n")
 
@@ -113,3 +122,33 @@ class OriginMap:
         starts = file._line_starts or file.line_starts()
         line = bisect_right(starts, offset) - 1
         return Span(file, line + 1, offset - starts[line] + 1, length if length > 1 else 1)
+
+
+def read_source(path: str, diags: Diagnostics) -> SourceFile:
+    """Read a file as UTF-8 (BOM allowed); binary or undecodable input is an error."""
+    try:
+        with open(path, "rb") as fh:
+            data = fh.read()
+    except OSError as exc:
+        raise diags.fatal(f"cannot open '{path}': {exc.strerror or exc}", None) from None
+    return decode_source(path, data, diags)
+
+
+def decode_source(path: str, data: bytes, diags: Diagnostics) -> SourceFile:
+    """`data` as the text of `path`: a NUL byte or invalid UTF-8 is fatal, at its place."""
+    if data.startswith(b"\xef\xbb\xbf"):
+        data = data[3:]
+    if b"\x00" in data:
+        line = data[: data.index(b"\x00")].count(b"\n") + 1
+        raise diags.fatal("file looks binary (contains a NUL byte)",
+                          Span(SourceFile(path, ""), line, 1))
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        raise diags.fatal(
+            f"file is not valid UTF-8 (byte 0x{data[exc.start]:02x})",
+            Span(SourceFile(path, ""), line, col),
+        ) from None
+    return SourceFile(path, text.replace("\r\n", "\n").replace("\r", "\n"))

@@ -100,8 +100,8 @@ def test_figures_written_and_errors_sane(tmp_path):
 
 
 @pytest.mark.gl
-def test_matplotlib_figures(tmp_path):
-    pytest.importorskip("matplotlib")
+def test_matplotlib_figures(tmp_path, need_module):
+    need_module("matplotlib")  # in the test extras
     _, _, paths = figures.make(str(tmp_path), 48, 36, plots=True)
     assert sorted(paths) == ["fresnel", "gl", "numpy32", "renders"]
     for p in paths.values():

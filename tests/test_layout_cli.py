@@ -159,7 +159,7 @@ def test_reference_default_hlsl_packs_scene_values():
 
     from hlslc.compiler import Options, compile_file
     from hlslc.layout import layout_module, pack_cbuffer, unpack_cbuffer
-    from reference.scene import reference_scene
+    from hlslc.reference.scene import reference_scene
 
     root = os.path.join(os.path.dirname(__file__), "..", "reference", "Default.hlsl")
     scene = reference_scene()

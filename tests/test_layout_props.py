@@ -363,8 +363,8 @@ def ours(fields) -> list:
 
 
 @pytest.fixture(scope="module")
-def slang():
-    pytest.importorskip("slangpy", reason="slangpy (the Slang oracle) is in the test extras")
+def slang(need_module):
+    need_module("slangpy")  # the Slang oracle, in the test extras
     return Slang()
 
 

@@ -426,7 +426,10 @@ def test_out_argument_with_conversion_copies_back():
 
 
 def test_in_params_are_writable():
-    fn("float f(float x) { x = 2; return x; }")
+    f = fn("float f(float x) { x = 2; return x; }")
+    x = f.sig.params[0].var
+    assert f.sig.params[0].direction is ir.ParamDir.IN
+    assert f.body.stmts == (ir.Assign(ir.Load(x), ir.Literal(F, 2.0)), ir.Return(ir.Load(x)))
 
 
 def test_default_parameter_value():
@@ -599,8 +602,12 @@ def test_compiles_reference_default_for_both_stages():
 
 
 def test_errors_raise_compile_error():
-    with pytest.raises(CompileError):
+    with pytest.raises(CompileError) as info:
         module("float f() { return nope; }")
+    assert [d.render() for d in info.value.diagnostics] == [
+        "t.hlsl:1:20: error: use of undeclared identifier 'nope'\n"
+        "float f() { return nope; }\n"
+        "                   ^~~~"]
 
 
 def test_static_local_becomes_module_global():

@@ -7,7 +7,9 @@ the same input; the pinned diagnostics were written by hand.  Include tests buil
 
 from __future__ import annotations
 
-import time
+import contextlib
+import signal
+import sys
 from pathlib import Path
 
 import pytest
@@ -506,9 +508,8 @@ def test_deep_include_chain_is_bounded(tree, tmp_path):
     for i in range(100):
         tree(f"d{i}.hlsli", f'#include "d{i + 1}.hlsli"\n')
     tree("d100.hlsli", "bottom\n")
-    start = time.perf_counter()
-    _, diags = pp('#include "d0.hlsli"\n', cwd=tmp_path)
-    assert time.perf_counter() - start < 1.0
+    with _no_hang():
+        _, diags = pp('#include "d0.hlsli"\n', cwd=tmp_path)
     assert "#include nested more than 64 deep" in diags.render()
 
 
@@ -521,18 +522,34 @@ def test_unterminated_comment_in_include(tree, tmp_path):
 # --- hostile expansion -------------------------------------------------------------------------
 
 
-def _timed_error(src: str) -> str:
-    start = time.perf_counter()
-    _, diags = pp(src)
-    seconds = time.perf_counter() - start
-    assert seconds < 1.0, f"took {seconds:.2f} s"
+@contextlib.contextmanager
+def _no_hang(seconds: float = 60.0):
+    """Fail instead of hanging the suite when a limit stops working.  Not a speed claim (the
+    cases below take 0.01-0.6 s on an idle machine, several times that on a loaded one):
+    what shows the work is bounded is the limit's own error, which each test pins."""
+
+    def expired(signum, frame):
+        raise AssertionError(f"still running after {seconds:.0f} s: a limit did not stop it")
+
+    previous = signal.signal(signal.SIGALRM, expired)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def _limited_error(src: str) -> str:
+    with _no_hang():
+        _, diags = pp(src)
     assert diags.error_count, "expected an error"
     return diags.render()
 
 
 def test_exponential_object_macros_are_capped():
     lines = ["#define A0 x x"] + [f"#define A{i} A{i - 1} A{i - 1}" for i in range(1, 41)]
-    text = _timed_error("\n".join(lines) + "\nfloat4 main() { return A40; }\n")
+    text = _limited_error("\n".join(lines) + "\nfloat4 main() { return A40; }\n")
     assert text.startswith(
         f"t.hlsl:42:24: error: expansion of macro 'A40' exceeds the limit of "
         f"{MAX_EXPANDED_TOKENS} tokens\n")
@@ -540,36 +557,36 @@ def test_exponential_object_macros_are_capped():
 
 def test_exponential_function_macros_are_capped():
     src = "#define D(x) x x x x\n" + "D(" * 12 + "1" + ")" * 12 + "\n"
-    assert "expansion of macro 'D' exceeds the limit" in _timed_error(src)
+    assert "expansion of macro 'D' exceeds the limit" in _limited_error(src)
 
 
 def test_exponential_paste_length_is_capped():
     # Each level doubles one token's length: few tokens, many characters.
     src = ("#define CAT(a, b) a##b\n#define XX(a) CAT(a, a)\n" + "XX(" * 40 + "q" + ")" * 40
            + "\n")
-    assert "expansion of macro 'XX' exceeds the limit of 16 MB" in _timed_error(src)
+    assert "expansion of macro 'XX' exceeds the limit of 16 MB" in _limited_error(src)
 
 
 def test_deep_macro_argument_nesting_is_bounded():
     src = "#define F(x) x\n" + "F(" * 5000 + "1" + ")" * 5000 + "\n"
-    assert "nested more than" in _timed_error(src)
+    assert "nested more than" in _limited_error(src)
 
 
 def test_deep_if_expression_is_bounded():
-    assert "nested more than" in _timed_error("#if " + "(" * 5000 + "1" + ")" * 5000 + "\n#endif\n")
-    assert "nested more than" in _timed_error("#if " + "- " * 5000 + "1\n#endif\n")
+    deep = "#if " + "(" * 5000 + "1" + ")" * 5000 + "\n#endif\n"
+    assert "nested more than" in _limited_error(deep)
+    assert "nested more than" in _limited_error("#if " + "- " * 5000 + "1\n#endif\n")
 
 
 def test_many_unclosed_parentheses_in_a_call():
     src = "#define F(x) x\nF(" + "(" * 5000 + "\n"
-    assert "unterminated argument list invoking macro 'F'" in _timed_error(src)
+    assert "unterminated argument list invoking macro 'F'" in _limited_error(src)
 
 
 def test_output_size_is_capped(tree, tmp_path):
     tree("big.hlsli", "float a;\n" * 80_000)  # 720 KB, no guard
-    start = time.perf_counter()
-    _, diags = pp('#include "big.hlsli"\n' * 25, cwd=tmp_path)
-    assert time.perf_counter() - start < 1.0
+    with _no_hang():
+        _, diags = pp('#include "big.hlsli"\n' * 25, cwd=tmp_path)
     assert diags.render().startswith("t.hlsl:24:1: error: preprocessed output exceeds 16 MB")
 
 
@@ -653,9 +670,9 @@ cbuffer cbPass : register(b1)
 """
 
 
-def _reference_sized_shader() -> str:
+def _reference_sized_shader(functions: int = 32) -> str:
     body = []
-    for i in range(32):
+    for i in range(functions):
         body.append(f"""\
 float3 Shade{i}(Light L, Material mat, float3 normal, float3 toEye)
 {{
@@ -668,18 +685,40 @@ float3 Shade{i}(Light L, Material mat, float3 normal, float3 toEye)
     return _DEFAULT_HEAD + "\n".join(body)
 
 
-def test_reference_sized_shader_is_fast(tree, tmp_path):
+def _work(run) -> int:
+    """The calls (Python functions and C builtins) the preprocessor's own code makes while
+    `run()` runs: a count of work that does not depend on the machine's speed or load.  (It
+    cannot see inside one C call, such as a regex search: a quadratic hidden there would need
+    the benchmark, `hlslc bench frontend`, which times this stage on the reference shader.)"""
+    folder = str(Path(preprocess.__code__.co_filename).parent)
+    count = 0
+
+    def profile(frame, event, arg):
+        nonlocal count
+        if event in ("call", "c_call") and frame.f_code.co_filename.startswith(folder):
+            count += 1
+
+    sys.setprofile(profile)
+    try:
+        run()
+    finally:
+        sys.setprofile(None)
+    return count
+
+
+def test_preprocessing_work_grows_linearly_with_the_shader(tree, tmp_path):
+    """Speed is measured by `hlslc bench frontend`; what a test can pin is the complexity: four
+    times the functions cost at most four times the work (a per-line rescan of the text or of
+    the macro table would make it about sixteen)."""
     tree("LightingUtil.hlsl", _LIGHTING)
-    src = _reference_sized_shader()
-    assert src.count("\n") > 250
-    tree("Default.hlsl", src)
-    best = 1.0
-    for _ in range(5):
-        start = time.perf_counter()
-        r, diags = pp_file(tmp_path, "Default.hlsl")
-        best = min(best, time.perf_counter() - start)
-    assert r is not None and not diags.items
-    assert "NUM_DIR_LIGHTS" not in r.text and "* 3;" in r.text
-    print(f"\n[preprocess] {src.count(chr(10)) + _LIGHTING.count(chr(10))} lines: "
-          f"{best * 1000:.2f} ms")
-    assert best < 0.005, f"{best * 1000:.1f} ms"
+    work = {}
+    for n in (32, 128):
+        src = _reference_sized_shader(n)
+        tree("Default.hlsl", src)
+        r, diags = pp_file(tmp_path, "Default.hlsl")  # warm: caches and regexes compiled
+        assert r is not None and not diags.items
+        assert "NUM_DIR_LIGHTS" not in r.text and r.text.count("* 3;") == n
+        work[n] = _work(lambda: pp_file(tmp_path, "Default.hlsl"))
+    assert work[32] > 1000  # the counter sees the preprocessor at all
+    assert work[128] <= 4.0 * work[32], work
+    assert work[128] >= 3.0 * work[32], work  # most of the work is per line, none is skipped

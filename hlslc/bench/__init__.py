@@ -1,20 +1,19 @@
-"""`hlslc bench`: the benchmarks, and the report they write into docs/.
+"""The benchmarks behind `hlslc bench`, and the report they write into docs/.
 
 Each benchmark is a module here exposing `run(quick: bool) -> str`, a Markdown section with
-medians and ratios measured in one run.  A run writes its section to `docs/bench/NAME.md` and
-then rebuilds `docs/performance.md` from every section file present, so re-running one
-benchmark never loses the others' results.  Timed unit tests are not how speed is checked;
-this is.
+medians and ratios measured in one run.  The command (`hlslc.commands.bench`) writes each
+section to `docs/bench/NAME.md` and then rebuilds `docs/performance.md` from every section
+file present (`write_report`), so re-running one benchmark never loses the others' results.
+A benchmark that cannot run on this machine (an optional tool missing) raises
+`BenchUnavailable`, which the command reports as a usage error.  Timed unit tests are not how
+speed is checked; this is.
 """
 
 from __future__ import annotations
 
-import argparse
 import datetime
 import os
 import platform
-import sys
-from importlib import import_module
 
 # name -> module; order is the order of sections in docs/performance.md
 BENCHMARKS = {
@@ -22,7 +21,19 @@ BENCHMARKS = {
     "numpy": "hlslc.bench.numpy_bench",
     "gl": "hlslc.bench.gl_bench",
     "figures": "hlslc.bench.figures",
+    "scene": "hlslc.bench.scene_bench",
+    "stable": "hlslc.bench.stability",
+    "hazards": "hlslc.conform.stability:run_hazards",
+    "accuracy": "hlslc.bench.accuracy",
 }
+# Sections that are not performance: spliced into their own page between the markers
+# `<!-- NAME:begin -->` and `<!-- NAME:end -->` instead of into performance.md.
+ELSEWHERE = {"hazards": "stability.md", "accuracy": "accuracy.md"}
+
+
+class BenchUnavailable(Exception):
+    """A benchmark cannot run here; the message says what to install."""
+
 
 REPO_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
@@ -44,7 +55,7 @@ def machine_line() -> str:
 
 
 def header(title: str) -> str:
-    now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    now = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M UTC")
     return f"## {title}\n\nMeasured {now} on {machine_line()}.\n"
 
 
@@ -61,27 +72,6 @@ def as_uploaded(values):
     return np.asarray(values, dtype=np.float32).astype(np.float64)
 
 
-def cmd_bench(args: argparse.Namespace) -> int:
-    names = args.which or list(BENCHMARKS)
-    unknown = [n for n in names if n not in BENCHMARKS]
-    if unknown:
-        from hlslc.cli import UsageError
-
-        raise UsageError(f"unknown benchmark {', '.join(unknown)} "
-                         f"(known: {', '.join(BENCHMARKS)})")
-    out = args.out or os.path.join(REPO_ROOT, "docs")
-    sections = os.path.join(out, "bench")
-    os.makedirs(sections, exist_ok=True)
-    for name in names:
-        print(f"bench: running {name} ...", file=sys.stderr)
-        text = import_module(BENCHMARKS[name]).run(quick=args.quick)
-        with open(os.path.join(sections, f"{name}.md"), "w", encoding="utf-8") as fh:
-            fh.write(text.rstrip() + "\n")
-        print(text)
-    write_report(out)
-    return 0
-
-
 def write_report(out: str) -> None:
     parts = [
         "# Performance\n",
@@ -90,10 +80,31 @@ def write_report(out: str) -> None:
         "and every comparison is a ratio of numbers measured side by side; the machines are "
         "shared and noisy, so absolute times vary between runs by 10-30%.\n",
     ]
+    for name, page in ELSEWHERE.items():
+        _splice(out, name, page)
     for name in BENCHMARKS:
+        if name in ELSEWHERE:
+            continue
         path = os.path.join(out, "bench", f"{name}.md")
         if os.path.exists(path):
             with open(path, encoding="utf-8") as fh:
                 parts.append(fh.read())
     with open(os.path.join(out, "performance.md"), "w", encoding="utf-8") as fh:
         fh.write("\n".join(parts))
+
+
+def _splice(out: str, name: str, page: str) -> None:
+    """Put docs/bench/NAME.md between NAME's markers in OUT/PAGE (when both exist)."""
+    section, target = os.path.join(out, "bench", f"{name}.md"), os.path.join(out, page)
+    if not (os.path.exists(section) and os.path.exists(target)):
+        return
+    with open(section, encoding="utf-8") as fh:
+        body = fh.read()
+    with open(target, encoding="utf-8") as fh:
+        text = fh.read()
+    begin, end = f"<!-- {name}:begin -->", f"<!-- {name}:end -->"
+    if begin in text and end in text:
+        head, rest = text.split(begin, 1)
+        text = head + begin + "\n" + body.rstrip() + "\n" + end + rest.split(end, 1)[1]
+        with open(target, "w", encoding="utf-8") as fh:
+            fh.write(text)

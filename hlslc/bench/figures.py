@@ -103,10 +103,10 @@ def _error_map(label: str, per_lane: np.ndarray, mask: np.ndarray) -> ErrorMap:
 def measure(width: int, height: int) -> Results:
     """Run the oracle, both backends and the GL rasterizer on the reference scene."""
     from hlslc.compiler import Options, compile_file
+    from hlslc.reference import oracles
+    from hlslc.reference.scene import reference_scene
     from hlslc.run import gl
     from hlslc.run import np as hnp
-    from reference import oracles
-    from reference.scene import reference_scene
 
     sc = reference_scene(width, height)
     gb = sc.analytic_gbuffer()
@@ -169,8 +169,8 @@ class FresnelCurves:
 def fresnel_curves(samples: int = 181) -> FresnelCurves:
     """Both Fresnel functions of LightingUtil.hlsl over 0..90 degrees for FRESNEL_R0."""
     from hlslc.compiler import compile_file
+    from hlslc.reference import oracles
     from hlslc.run.np import load_function
-    from reference import oracles
 
     module = compile_file(SHADER).module
     theta = np.linspace(0.0, 0.5 * math.pi, samples)
@@ -264,12 +264,12 @@ def _matplotlib():
         from matplotlib.colors import LogNorm
         from matplotlib.figure import Figure
     except ImportError as exc:
-        # Not a bug: `hlslc bench` reports a UsageError as `hlslc: error: ...`, exit 2.
-        from hlslc.cli import UsageError
+        # Not a bug: `hlslc bench` reports this as `hlslc: error: ...`, exit 2.
+        from hlslc.bench import BenchUnavailable
 
-        raise UsageError("`hlslc bench figures` draws its figures with matplotlib, which is "
-                         "not installed: pip install 'hlslc[plots]' (or matplotlib>=3.7)"
-                         ) from exc
+        raise BenchUnavailable("`hlslc bench figures` draws its figures with matplotlib, "
+                               "which is not installed: pip install 'hlslc[plots]' (or "
+                               "matplotlib>=3.7)") from exc
     return Figure, LogNorm
 
 

@@ -21,7 +21,7 @@ import os
 
 from hlslc.diagnostics import CompileError, Diagnostics
 from hlslc.preprocess.lex import WS, File, pp_tokens
-from hlslc.source import Span
+from hlslc.source import Span, decode_source
 
 MAX_INCLUDE_DEPTH = 64  # far above a real shader's, and cheap to reach
 MAX_INCLUDE_BYTES = 16 * 1024 * 1024
@@ -112,8 +112,6 @@ class Includes:
         return None
 
     def _read(self, display: str, real: str, nspan: Span) -> File | None:
-        from hlslc.compiler import decode_source
-
         try:
             with open(real, "rb") as fh:
                 data = fh.read(MAX_INCLUDE_BYTES + 1)

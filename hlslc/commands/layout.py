@@ -1,6 +1,6 @@
 """`hlslc layout`: cbuffer reflection as a dxc-style listing, a byte diagram, or JSON.
 
-Stage: a command over a checked IR module; it reads only the layout table (`hlslc.layout`).
+Stage: commands; over a checked IR module it reads only the layout table (`hlslc.layout`).
 Invariants: output is deterministic (declaration order everywhere); the JSON schema is
 versioned (`"version": 1`, documented in docs/layout.md) and only ever gains keys; warnings
 about members whose d3d and std140 offsets differ go to stderr as diagnostics with the
@@ -13,6 +13,7 @@ import json
 import sys
 from typing import Any
 
+from hlslc.commands.common import options_from_args
 from hlslc.diagnostics import CompileError
 from hlslc.ir.types import Array, Matrix, Struct
 from hlslc.layout import (
@@ -29,7 +30,6 @@ SCHEMA_VERSION = 1
 
 
 def cmd_layout(args) -> int:
-    from hlslc.cli import options_from_args
     from hlslc.compiler import compile_file
 
     compiled = compile_file(args.file, options_from_args(args))

@@ -1,6 +1,6 @@
 """`hlslc eval`: run one function of a shader over a batch of lanes, on either backend.
 
-Stage: runtime (command line).  Reads IN.npz (and U.npz) under the shared contract
+Stage: commands, over the runtimes.  Reads IN.npz (and U.npz) under the shared contract
 (`hlslc.run.contract`), compiles FILE, evaluates -F FUNCTION with `--backend numpy|gl`, and
 writes OUT.npz.  Invariants: nothing the user gave is overwritten silently (an existing -o
 needs --force, and -o may never name an input file); bad NPZ content is an `hlslc: error:`
@@ -10,7 +10,6 @@ with exit status 1, never a traceback; `--time` reports the best of K evaluation
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 import tempfile
@@ -19,6 +18,7 @@ import zipfile
 
 import numpy as np
 
+from hlslc.commands.common import UsageError, fast_from_args, options_from_args
 from hlslc.diagnostics import CompileError, Diagnostic
 from hlslc.run import contract
 
@@ -71,8 +71,7 @@ def _load_backend(name: str):
     return load_function
 
 
-def cmd_eval(args: argparse.Namespace) -> int:
-    from hlslc.cli import UsageError, options_from_args
+def cmd_eval(args) -> int:
     from hlslc.compiler import compile_file
 
     if args.repeat < 1:
@@ -94,7 +93,8 @@ def cmd_eval(args: argparse.Namespace) -> int:
     inputs = load_npz(args.inputs, "inputs")
     uniforms = load_npz(args.uniforms, "uniforms") if args.uniforms else {}
     load_function = _load_backend(args.backend)
-    kwargs = {"dtype": args.dtype}
+    kwargs = {"dtype": args.dtype, "stable": getattr(args, "stable", False),
+              "fast": fast_from_args(args)}
     if args.backend == "numpy":
         kwargs["fp"] = args.fp
     elif args.fp != "d3d":
@@ -110,6 +110,14 @@ def cmd_eval(args: argparse.Namespace) -> int:
             best = min(best, time.perf_counter() - t0)
     except ValueError as exc:
         raise _fail(str(exc)) from None
+    except RuntimeError as exc:
+        from hlslc.back.numpy import loop_span
+        from hlslc.run.np_rt import LoopLimitError
+
+        if not isinstance(exc, LoopLimitError):
+            raise
+        span = loop_span(module, exc.function, exc.loop)
+        raise CompileError([Diagnostic("error", str(exc), span)]) from None
     if args.time:
         n = contract.lane_count(contract.check_inputs(ev.signature, inputs), ev.signature)
         print(contract.format_timing(n, best), file=sys.stderr)

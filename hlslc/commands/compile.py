@@ -1,0 +1,45 @@
+"""`hlslc compile`: translate one shader (or one entry point) to IR text, GLSL or NumPy.
+
+Stage: commands.  Compiles FILE through `hlslc.compiler`, prints its warnings, and writes what
+the `--target` writer makes of the module to `-o` (stdout by default).  Invariants: a target
+other than `ir` needs `-E` and `-T`, which go together; `-o` never names a file the
+compilation read (`common.write_output`); only the chosen target's writer is imported.
+"""
+
+from __future__ import annotations
+
+from hlslc.commands.common import (
+    UsageError,
+    fast_from_args,
+    options_from_args,
+    resolve,
+    write_output,
+)
+
+# --target NAME -> "module:function" taking (module, args) and returning the output text.
+TARGETS = {
+    "ir": "hlslc.ir.printer:dump_for_cli",
+    "glsl": "hlslc.back.glsl:emit_for_cli",
+    "numpy": "hlslc.back.numpy:emit_for_cli",
+}
+
+
+def cmd_compile(args) -> int:
+    from hlslc.compiler import compile_file
+
+    options = options_from_args(args)
+    fast = fast_from_args(args)
+    if args.target != "ir" and (options.entry is None or options.profile is None):
+        raise UsageError(f"--target {args.target} needs an entry point (-E) and profile (-T)")
+    if (options.entry is None) != (options.profile is None):
+        raise UsageError("-E and -T go together")
+    compiled = compile_file(args.file, options)
+    compiled.diagnostics.print()
+    module = compiled.module
+    if fast or getattr(args, "stable", False):
+        from hlslc.passes.pipeline import user_rewrites
+
+        module = user_rewrites(module, stable=getattr(args, "stable", False), fast=fast)
+    text = resolve(TARGETS[args.target])(module, args)
+    write_output(args.output, text, compiled.sources)
+    return 0

@@ -130,4 +130,5 @@ def test_compile_target_numpy_prints_module(tmp_path, capsys):
     rc = main(["compile", str(src), "-E", "main", "-T", "ps_5_0", "--target", "numpy"])
     out = capsys.readouterr().out
     assert rc == 0
-    assert "def f_main(g, m, v_c):" in out and "rt.saturate(v_c)" in out
+    assert "def f_main(g, m, v_c):" in out \
+        and "rt.min(rt.max(v_c, kf_0p0), kf_1p0)" in out  # saturate, legalized

@@ -109,6 +109,15 @@ def _smooth(e0, e1, x):
     return t * t * (3 - 2 * t)
 
 
+def _dxc_fmod(x, y):
+    """DXC's lowering (HLOperationLower.cpp TranslateFMod) in float64: d = x / y;
+    (d >= -d ? frac(|d|) : -frac(|d|)) * y.  Its float32 error is the division's (2.5 ULP of
+    d, times |y|) plus the final product's rounding."""
+    d = x / y
+    f = np.abs(d) - np.floor(np.abs(d))
+    return np.where(d >= -d, f, -f) * y
+
+
 def _refract(i, n, eta):
     d = _dot(n, i)[..., None]
     k = 1 - eta[..., None] ** 2 * (1 - d * d)
@@ -169,21 +178,23 @@ ROWS = [
         lambda w, x: (3 + 2 * np.abs(x)) * ulp(w), "abs"),
     Row("log", [F4], F4, [logu(-30, 30)], np.log, _log_bound, "abs"),
     Row("log2", [F4], F4, [logu(-30, 30)], np.log2, _log_bound, "abs"),
-    Row("log10", [F4], F4, [logu(-30, 30)], np.log10,
+    Row("log10", [F4], F4, [logu(-30, 30)], lambda x: np.log2(x) * np.log10(2),
         lambda w, x: np.log10(2) * _log_bound(np.log2(x), x) + ulp(w), "abs",
         "log2(x) * log10(2)"),
     Row("pow", [F4, F4], F4, [logu(-6, 6), uni(-8, 8, [0.0])], np.power,
         lambda w, x, y: _pow_bound(x, y, w), "abs", "exp2(y * log2(x)), x > 0"),
     Row("lerp", [F4, F4, F4], F4, [uni(-8, 8), uni(-8, 8), uni(0, 1)],
-        lambda x, y, s: x * (1 - s) + y * s,
-        lambda w, x, y, s: 2 * EPS * sum_mag(x, x * s, y * s, w) , "abs", "mix"),
+        lambda x, y, s: x + s * (y - x),
+        lambda w, x, y, s: 2 * EPS * sum_mag(x, s * (y - x), w) + 1e-37, "abs",
+        "x + s * (y - x)"),
     Row("mad", [F4, F4, F4], F4, [uni(-8, 8), uni(-8, 8), uni(-8, 8)], lambda a, b, c: a * b + c,
         lambda w, a, b, c: EPS * sum_mag(a * b, w) / 2 + 1e-37, "abs"),
     Row("degrees", [F4], F4, [uni(-7, 7)], np.degrees, 1.5, "ulp"),
     Row("radians", [F4], F4, [uni(-400, 400)], np.radians, 1.5, "ulp"),
     Row("fmod", [F4, F4], F4, [uni(-50, 50, [-7.5, 7.5]), uni(0.5, 8, [2.0, 2.0])],
-        np.fmod, lambda w, x, y: 2 * EPS * sum_mag(x, y * np.trunc(x / y)) + ulp(w), "abs",
-        "x - y * trunc(x / y); quotients within 1e-4 of an integer excluded"),
+        _dxc_fmod, lambda w, x, y: 3 * ulp(x / y) * np.abs(y) + ulp(w), "abs",
+        "DXC: frac(abs(x / y)) * y, signed as x / y; quotients within 1e-4 of an integer "
+        "excluded"),
     Row("smoothstep", [F4, F4, F4], F4, [uni(-2, -1), uni(1, 2), uni(-3, 3)], _smooth,
         8 * EPS, "abs1"),
     Row("dot", [F4, F4], FLOAT, [uni(-8, 8), uni(-8, 8)], _dot,
@@ -308,7 +319,7 @@ def test_integer_division_and_remainder_truncate_toward_zero():
 def table() -> str:
     lines = ["| intrinsic | GLSL | bound (GLSL 4.30 §4.7.1) | worst measured | note |",
              "|---|---|---|---|---|"]
-    from hlslc.ir.intrinsics import INTRINSICS
+    from hlslc.back.glsl_expr import native_spelling
 
     for row in ROWS:
         worst, ok, unit = check(row)
@@ -320,8 +331,9 @@ def table() -> str:
             bound, meas = f"abs {row.tol:.3g}", f"abs {worst:.3g}"
         else:
             bound, meas = "inherited (see tests)", f"{100 * worst:.1f}% of the bound"
-        glsl = INTRINSICS[row.name].glsl.replace("|", "\\|")
-        lines.append(f"| {row.name} | `{glsl}` | {bound} | {meas}{'' if ok else ' FAIL'} | "
+        spelling = native_spelling(row.name, *row.params)
+        glsl = f"`{spelling}`" if spelling else "expanded (passes.legalize)"
+        lines.append(f"| {row.name} | {glsl} | {bound} | {meas}{'' if ok else ' FAIL'} | "
                      f"{row.note} |")
     return "\n".join(lines)
 

@@ -215,3 +215,45 @@ float4 f(float4 x) {
     body = text.split("def f_f(")[1]
     assert "rt.select" not in body and "rt.some" not in body
     assert "if rt.u(" in body
+
+
+# A `continue` in a do/while whose condition is lane-invariant (issue 8, item 10): the
+# condition runs after the continue too.  Expected values are traced by hand below.
+DO_WHILE_CONTINUE = {
+    # i: 1 (continue; ++n -> 1), 2 (continue; n 2), 3 (s 3; n 3), 4 (s 7; n 4), 5 (s 12; n 5,
+    # 5 < 5 fails): s = 12, i = 5, n = 5.  Skipping the condition after `continue` loses two
+    # `++n` and gives s = 25, i = 7.
+    "side_effect": ("""
+int f(int a) {
+    int i = 0;
+    int n = 0;
+    int s = 0;
+    do {
+        i = i + 1;
+        if (i < 3) continue;
+        s = s + i;
+    } while (++n < 5);
+    return s * 100 + i * 10 + n + a;
+}""", 1255),
+    # Every iteration continues: i = 1, 2, 3, 4 and 4 < 4 ends the loop.  Skipping the
+    # condition never ends it (the evaluation hit the loop limit).
+    "always_continue": ("""
+int f(int a) {
+    int i = 0;
+    do {
+        i = i + 1;
+        if (i > 0) continue;
+        i = 100;
+    } while (i < 4);
+    return i + a;
+}""", 4),
+}
+
+
+@pytest.mark.parametrize("name", sorted(DO_WHILE_CONTINUE))
+def test_do_while_continue_tests_the_condition(name):
+    src, want = DO_WHILE_CONTINUE[name]
+    module = _compile(src)
+    a = np.array([0, 10, -3], dtype=np.int32)
+    got = load_function(module, "f")({"a": a})["return"]
+    assert list(got) == list(want + a)

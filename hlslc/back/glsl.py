@@ -1,14 +1,18 @@
 """The GLSL writer: IR module -> `#version 430 core` (or 450) source for one stage.
 
-Stage: backend.  Input is a checked `ir.Module` (after `passes.uniform_args`, which this
-writer runs itself); output is a `GlslShader` with the source and its reflection (renames,
-stage inputs/outputs with locations, cbuffer bindings).
+Stage: backend.  Input is a checked `ir.Module`; `emit_glsl` first runs the pass pipeline
+(`hlslc.passes.pipeline.prepare(module, "glsl")`: uniform-argument specialization, loop
+forms GLSL can spell, the legalized D3D rules), so the writer only maps IR to text.  Output
+is a `GlslShader` with the source and its reflection (renames, stage inputs/outputs with
+locations, cbuffer bindings).
 
 Conventions (docs/glsl.md explains each):
 
 * Names: HLSL names are kept; clashes with GLSL reserved words and built-ins get a `_`
-  suffix (`glsl_names`).  User functions stay functions; the entry point stays a function too
-  and a generated `main` feeds it the stage inputs and stores its results.
+  suffix, and every name the backend itself introduces is drawn from the same module namer
+  (`glsl_names`), so no HLSL identifier can collide with one.  User functions stay functions;
+  the entry point stays a function too and a generated `main` feeds it the stage inputs and
+  stores its results.
 * Matrices: HLSL `floatRxC` M is held as GLSL `matRxC` G = transpose(M) (R columns of C
   components), so `M[i]` is `G[i]`, `M._mRC` is `G[R][C]`, constructors take the same
   components in the same order, and every `mul(a, b)` with no 1-sized dimension is `b * a`.
@@ -18,11 +22,13 @@ Conventions (docs/glsl.md explains each):
 * Intrinsics come from the intrinsic table's GLSL column; `hlsl_*` names are helpers
   (`glsl_helpers`) emitted once per argument type.
 
-The writer is three modules: this one (the public entry points, the order of the output,
-global names, cbuffer blocks, functions and statements), `glsl_expr` (types and expressions,
-the matrix and intrinsic lowering, uniform reads) and `glsl_stage` (the generated `main` of a
-vertex or pixel shader).  `GlslWriter` is the one object they share; `hlslc.run.gl`'s compute
-wrapper is handed it too, to write its own `main` with the writer's names and types.
+The writer is three modules plus the `main` writers: this one (the public entry points, the
+order of the output, global names, cbuffer blocks, functions and statements), `glsl_expr`
+(types and expressions, uniform reads) and, for `main`, either `glsl_stage` (the stage
+interface of a vertex, pixel or compute entry) or `glsl_compute` (the compute wrapper that
+runs one function per lane for `hlslc.run.gl`).  A `main` writer sees the writer only
+through the small public surface `glsl_stage.WriterSurface` names (types, names, the module
+namer, declarations, the reflection record); imports go one way: compute -> glsl -> stage.
 
 Invariants: output is deterministic (everything is emitted in IR order or sorted); the writer
 never changes semantics silently -- what GLSL cannot express (integer or bool matrices with
@@ -31,22 +37,21 @@ both dimensions > 1, bool stage varyings) is a `CompileError` with the HLSL span
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from collections.abc import Callable
 
 from hlslc.back.glsl_cbuffer import CBufferReader
 from hlslc.back.glsl_expr import ExprWriter, is_flat_matrix
 from hlslc.back.glsl_expr import _float_text as _float_text  # re-exported for the tests
 from hlslc.back.glsl_names import Namer
-from hlslc.back.glsl_stage import normalize_semantic, numthreads, write_main
+from hlslc.back.glsl_stage import normalize_semantic, write_main
 from hlslc.diagnostics import CompileError
 from hlslc.ir import nodes as ir
 from hlslc.ir.types import Struct
 from hlslc.layout import BufferLayout, layout_cbuffer
-from hlslc.record import replace
+from hlslc.record import Record, field
 
 
-@dataclass
-class GlslShader:
+class GlslShader(Record, frozen=False):  # (a record: `dataclasses` costs ~8 ms to import)
     """Emitted GLSL and its reflection."""
 
     source: str
@@ -65,30 +70,27 @@ class GlslShader:
         return {s: loc for s, loc, _, _ in items if loc is not None and not s.startswith("SV_")}
 
 
+MainWriter = Callable[["GlslWriter"], str]
+
+
 def emit_glsl(module: ir.Module, *, version: int = 430, remap_depth: bool = False,
-              varyings: dict[str, int] | None = None) -> GlslShader:
+              varyings: dict[str, int] | None = None, main: MainWriter | None = None,
+              prepared: bool = False) -> GlslShader:
     """Translate `module`'s entry point (or, with no entry, just its functions) to GLSL.
 
     `varyings` fixes semantic -> location for VS outputs / PS inputs; by default the
     semantics the module itself uses get 0, 1, ... in sorted order (a PS reading a subset of
-    a VS's outputs should pass the VS's `varying_locations()`).
+    a VS's outputs should pass the VS's `varying_locations()`).  `main(writer)`, when given,
+    writes `void main()` instead of the stage interface (`glsl_compute` passes its wrapper);
+    `prepared` says the caller already ran the pass pipeline for "glsl".
     """
-    from hlslc.passes.uniform_args import specialize_uniform_args
+    if not prepared:
+        from hlslc.passes.pipeline import prepare
 
-    module = specialize_uniform_args(module)
-    return GlslWriter(module, version, remap_depth, varyings).run()
-
-
-def emit_function_wrapper(module: ir.Module, sig: ir.Signature, main) -> GlslShader:
-    """GLSL for a compute shader whose `main` is written by `main(writer)` (the runtime's
-    wrapper that runs one function per lane); `sig`'s parameters are protected from the
-    uniform-argument rewrite by making it the module's entry."""
-
-    from hlslc.passes.uniform_args import specialize_uniform_args
-
-    module = replace(module, entry=sig, stage="cs")
-    module = specialize_uniform_args(module)
-    return GlslWriter(module, 430, False, None, wrapper=main).run()
+        module = prepare(module, "glsl")
+    if main is None:
+        main = write_main if module.entry is not None else None
+    return GlslWriter(module, version, remap_depth, varyings, main).run()
 
 
 def emit_for_cli(module: ir.Module, args) -> str:
@@ -117,21 +119,48 @@ def reflection_comment(shader: GlslShader) -> list[str]:
 
 
 class GlslWriter(ExprWriter):
-    """Writes one module; `run` returns its `GlslShader`.  `wrapper(writer)`, when given,
-    writes `main` instead of the stage interface (the compute wrapper of `hlslc.run.gl`)."""
+    """Writes one module; `run` returns its `GlslShader`.  `main(writer)`, when given, writes
+    `void main()` through the public surface below (`glsl_stage.WriterSurface`)."""
 
     def __init__(self, module: ir.Module, version: int, remap_depth: bool,
-                 varyings: dict[str, int] | None, wrapper=None):
+                 varyings: dict[str, int] | None, main: MainWriter | None = None):
         super().__init__()
         self.m = module
-        self.wrapper = wrapper  # a callable(writer) -> main text, for the compute wrapper
+        self.main = main
         self.version = version
         self.remap_depth = remap_depth
         self.varyings = varyings
         self.func_names: dict[ir.Signature, str] = {}
         self.shader = GlslShader("", module.stage or "")
         self._blocks: list = []
-        self.interface_decls: list[str] = []  # the stage's in/out declarations (glsl_stage)
+        self._decls: list[str] = []  # global declarations a `main` writer adds
+
+    # --- the surface `main` writers use (glsl_stage.WriterSurface) ----------------------------
+
+    @property
+    def module(self) -> ir.Module:
+        return self.m
+
+    def func_name(self, sig: ir.Signature) -> str:
+        """The GLSL name of a user function."""
+        return self.func_names[sig]
+
+    def field_name(self, struct: Struct, name: str) -> str:
+        """The GLSL name of a struct field."""
+        return self.field_names.get((struct.name, name), name)
+
+    def global_name(self, var: ir.Var) -> str:
+        """The GLSL name of a static global or uniform."""
+        return self.var_names[var]
+
+    def main_namer(self) -> Namer:
+        """The namer for `main`: every module-level name is taken in it, and the names a
+        `main` writer generates (its locals and the globals it declares) come from it."""
+        return self.globals.child()
+
+    def declare(self, text: str) -> None:
+        """Add a global declaration (stage interface, buffer block) before the functions."""
+        self._decls.append(text)
 
     # --- driver ------------------------------------------------------------------------------
 
@@ -156,19 +185,13 @@ class GlslWriter(ExprWriter):
         for g in m.globals:
             body.append(self._global(g))
         fn_texts = [self._function(f) for f in m.functions]
-        if self.wrapper is not None:
-            main_text = self.wrapper(self)
-        else:
-            main_text = write_main(self) if m.entry is not None else ""
+        main_text = self.main(self) if self.main is not None else ""
         self.diags.check()
 
         out = [f"#version {self.version} core", ""]
-        if m.stage == "cs" and m.entry is not None and self.wrapper is None:
-            x, y, z = numthreads(m.entry)
-            out += [f"layout(local_size_x = {x}, local_size_y = {y}, local_size_z = {z}) in;", ""]
         for s in m.structs:
             out.append(self._struct(s))
-        out += self.interface_decls
+        out += self._decls
         for text in self._block_decls():
             out.append(text)
         if self.accessors:
@@ -329,46 +352,22 @@ class GlslWriter(ExprWriter):
         return f"{self.decl(s.result.type, name)} = {call}"
 
     def _loop(self, s: ir.Loop, out: list[str], depth: int) -> None:
+        # `passes.loop_forms` has reduced every loop to one of these two shapes.
         pad = "    " * depth
         cond = self.expr(s.cond) if s.cond is not None else ""
-        simple_step = all(isinstance(x, ir.Assign) for x in s.step.stmts)
-        if s.test_first and not s.cond_prelude.stmts and simple_step:
+        if s.cond_prelude.stmts or (s.step.stmts and not s.test_first) or \
+                not all(isinstance(x, ir.Assign) for x in s.step.stmts):
+            raise AssertionError("a loop GLSL cannot spell reached the writer "
+                                 "(passes.pipeline.prepare runs passes.loop_forms)")
+        if s.test_first:
             step = ", ".join(f"{self.lvalue(x.target)} = {self.expr(x.value)}"
                              for x in s.step.stmts)
             out.append(f"{pad}for (; {cond}; {step})")
             self._block(s.body, out, depth)
             return
-        if not s.test_first and not s.cond_prelude.stmts and not s.step.stmts:
-            out.append(f"{pad}do")
-            self._block(s.body, out, depth)
-            out[-1] += f" while ({cond or 'true'});"
-            return
-        # General form: `continue` must still run `step`, so the step sits at the top of the
-        # next iteration behind a first-iteration flag that the for-increment clears.
-        flag = self.fn_namer.fresh("loop_first", report=False)
-        out.append(f"{pad}for (bool {flag} = true; ; {flag} = false)")
-        out.append(pad + "{")
-        inner = "    " * (depth + 1)
-        tail: list[ir.Stmt] = list(s.step.stmts)
-        if s.test_first:
-            if tail:
-                out.append(f"{inner}if (!{flag})")
-                self._block(ir.Block(tuple(tail)), out, depth + 1)
-            for x in s.cond_prelude.stmts:
-                self._stmt(x, out, depth + 1)
-            if s.cond is not None:
-                out.append(f"{inner}if (!({cond})) break;")
-        else:
-            out.append(f"{inner}if (!{flag})")
-            out.append(inner + "{")
-            for x in tail + list(s.cond_prelude.stmts):
-                self._stmt(x, out, depth + 2)
-            if s.cond is not None:
-                cond = self.expr(s.cond)
-                out.append(f"{inner}    if (!({cond})) break;")
-            out.append(inner + "}")
-        self._block(s.body, out, depth + 1)
-        out.append(pad + "}")
+        out.append(f"{pad}do")
+        self._block(s.body, out, depth)
+        out[-1] += f" while ({cond or 'true'});"
 
 
 def _is_constant(e: ir.Expr) -> bool:
@@ -381,5 +380,5 @@ def _is_constant(e: ir.Expr) -> bool:
     return False
 
 
-__all__ = ["CompileError", "GlslShader", "GlslWriter", "emit_for_cli", "emit_function_wrapper",
-           "emit_glsl", "is_flat_matrix", "normalize_semantic"]
+__all__ = ["CompileError", "GlslShader", "GlslWriter", "emit_for_cli", "emit_glsl",
+           "is_flat_matrix", "normalize_semantic"]

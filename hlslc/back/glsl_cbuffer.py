@@ -20,16 +20,14 @@ always a constant.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from hlslc.ir.types import Array, Matrix, Scalar, ScalarKind, Struct, Type, Vector
 from hlslc.layout import BufferLayout, TypeLayout
+from hlslc.record import Record
 
 _COMP = "xyzw"
 
 
-@dataclass(frozen=True, slots=True)
-class Offset:
+class Offset(Record):
     """A byte offset: a constant plus (parameter name, stride in bytes) terms."""
 
     const: int

@@ -3,17 +3,24 @@
 Stage: part of the GLSL backend (`hlslc.back.glsl`, whose docstring lists the conventions).
 `ExprWriter` holds the name tables and turns one typed, pure IR expression into GLSL text with
 its precedence, so operands are parenthesized only where GLSL needs it.  This is where the
-HLSL-to-GLSL differences inside an expression are lowered:
+HLSL-to-GLSL differences of *spelling* inside an expression are handled (the differences of
+meaning are gone before: `passes.legalize` expanded every intrinsic and D3D op that `NATIVE`
+below does not list):
 
 * Matrices: HLSL `floatRxC` M is held as GLSL `matRxC` G = transpose(M), so `M[i]` is
-  `G[i]`, `M._mRC` is `G[R][C]` and `mul(a, b)` with no 1-sized dimension is `b * a`; a matrix
+  `G[i]`, `M._mRC` is `G[R][C]` and `mul(a, b)` is `b * a` (the table expands every `mul`
+  with a 1-sized dimension into sums of products, so only those reach the writer); a matrix
   with one row or column is the vector (or scalar) of its components (`is_flat_matrix`).
 * Component-wise matrix `*` is `matrixCompMult`, component-wise intrinsics on matrices run
   column by column in a helper, and vector comparisons are `lessThan` & co.
 * Uniform reads become calls of cbuffer accessors (`u_f(i)`, defined once per access path)
   that decode the `uvec4` registers (`glsl_cbuffer`).
-* Intrinsics come from the intrinsic table's GLSL column; `hlsl_*` helpers (`glsl_helpers`)
-  cover where a GLSL built-in differs, each defined once per argument type.
+* Intrinsics are spelled from `NATIVE`, GLSL's capability declaration: the intrinsics (and
+  primitives of `hlslc.ir.intrinsics`) whose GLSL built-in has exactly the D3D semantics.
+  `min`/`max` are native only for integers (GLSL leaves NaN open), `pow` and `smoothstep` not
+  at all (undefined for x <= 0, edge0 >= edge1).  Transcendentals are declared native although
+  GLSL leaves log2(0), sqrt(-1), inversesqrt(0) undefined: every driver we run returns the IEEE
+  value, which `tests/test_legalize_gl.py` pins on llvmpipe (docs/semantics.md).
 
 Invariants: the driver names every struct, field, global and uniform before the first
 expression is written, and locals are named on first use within a function (`_local`);
@@ -32,9 +39,21 @@ from hlslc.back.glsl_helpers import Helpers, define_for, zero_literal
 from hlslc.back.glsl_names import Namer
 from hlslc.diagnostics import Diagnostics
 from hlslc.ir import nodes as ir
-from hlslc.ir.intrinsics import INTRINSICS
-from hlslc.ir.types import Array, Matrix, Scalar, ScalarKind, Struct, Type, Vector, Void, scalar_of
+from hlslc.ir.types import (
+    Array,
+    Matrix,
+    Scalar,
+    ScalarKind,
+    Struct,
+    Type,
+    Vector,
+    Void,
+    array_base,
+    array_dims,
+    scalar_of,
+)
 from hlslc.layout import BufferLayout, TypeLayout
+from hlslc.passes.legalize import capability_names
 
 _COMP = "xyzw"
 _ATOM = 16  # precedence of primary and postfix expressions
@@ -45,6 +64,29 @@ _PREC = {
 }
 _VEC_CMP = {"<": "lessThan", "<=": "lessThanEqual", ">": "greaterThan",
             ">=": "greaterThanEqual", "==": "equal", "!=": "notEqual"}
+
+
+# Capability declaration (see passes.pipeline): capability name -> GLSL spelling.  An operator
+# spelling is written infix, "()" is the result type's constructor, "*" is `mul` (below).
+NATIVE: dict[str, str] = {
+    "abs.f": "abs", "abs.i": "abs", "acos": "acos", "all.b": "all", "any.b": "any",
+    "asin": "asin", "atan": "atan", "ceil": "ceil", "cos": "cos", "cross": "cross",
+    "degrees": "degrees", "determinant": "determinant", "distance": "distance",
+    "dot.f": "dot", "exp": "exp", "exp2": "exp2", "floor": "floor", "frac": "fract",
+    "isinf": "isinf", "isnan": "isnan", "length": "length", "log": "log", "log2": "log2",
+    "max.i": "max", "max.u": "max", "min.i": "min", "min.u": "min", "mul.mat": "*",
+    "radians": "radians", "reflect": "reflect", "refract": "refract", "round": "roundEven",
+    "rsqrt": "inversesqrt", "sin": "sin", "sqrt": "sqrt", "tan": "tan",
+    "transpose": "transpose", "trunc": "trunc",
+    "raw_udiv": "/", "raw_umod": "%", "raw_shl": "<<", "raw_shr": ">>", "raw_ftoi": "()",
+    "raw_ftou": "()", "raw_atan2": "atan",
+}
+_INFIX = ("/", "%", "<<", ">>")
+
+
+def native_spelling(name: str, *types: Type) -> str | None:
+    """GLSL's spelling of intrinsic `name` on arguments of these types, or None."""
+    return next((NATIVE[n] for n in capability_names(name, *types) if n in NATIVE), None)
 
 
 def is_flat_matrix(t: Type) -> bool:
@@ -96,11 +138,7 @@ class ExprWriter:
             p = "d" if kind is ScalarKind.DOUBLE else ""
             return f"{p}mat{t.rows}" if t.rows == t.cols else f"{p}mat{t.rows}x{t.cols}"
         if isinstance(t, Array):
-            base, dims = t, []
-            while isinstance(base, Array):
-                dims.append(base.length)
-                base = base.element
-            return self.type_name(base, span) + "".join(f"[{n}]" for n in dims)
+            return self.type_name(array_base(t), span) + "".join(f"[{n}]" for n in array_dims(t))
         if isinstance(t, Struct):
             return self.struct_names.get(t.name, t.name)
         raise TypeError(t)
@@ -108,11 +146,8 @@ class ExprWriter:
     def decl(self, t: Type, name: str, span=None) -> str:
         """`T name` or `T name[n]` for arrays."""
         if isinstance(t, Array):
-            base, dims = t, []
-            while isinstance(base, Array):
-                dims.append(base.length)
-                base = base.element
-            return f"{self.type_name(base, span)} {name}" + "".join(f"[{n}]" for n in dims)
+            return (f"{self.type_name(array_base(t), span)} {name}"
+                    + "".join(f"[{n}]" for n in array_dims(t)))
         return f"{self.type_name(t, span)} {name}"
 
     def zero(self, t: Type) -> str:
@@ -301,7 +336,10 @@ class ExprWriter:
     def _unary(self, e: ir.Unary) -> tuple[str, int]:
         if e.op == "!" and isinstance(e.type, Vector) and e.type.size > 1:
             return f"not({self.expr(e.operand)})", _ATOM
-        return f"{e.op}{self._p(e.operand, 14)}", 15
+        operand = self._p(e.operand, 14)
+        if operand[:1] in ("-", "+") and e.op in ("-", "+"):
+            operand = f"({operand})"  # `--x` would be a decrement: -(-x)
+        return f"{e.op}{operand}", 15
 
     def _binary(self, e: ir.Binary) -> tuple[str, int]:
         op = e.op
@@ -327,16 +365,9 @@ class ExprWriter:
             op = {"&": "&&", "|": "||", "^": "!="}[op]
         if op == "*" and mat:
             return f"matrixCompMult({self.expr(a)}, {self.expr(b)})", _ATOM
-        if op == "%" and kind.is_float:
-            return self._help("hlsl_fmod", [a, b], e.type), _ATOM
-        if op in ("/", "%") and kind is ScalarKind.INT:
-            return self._help("hlsl_idiv" if op == "/" else "hlsl_imod", [a, b], e.type), _ATOM
-        if op in ("<<", ">>"):
-            # HLSL uses only the low 5 bits of the shift count; GLSL leaves >= 32 undefined.
-            mask = "31u" if scalar_of(b.type).kind is ScalarKind.UINT else "31"
-            rhs = b if isinstance(b, ir.Literal) and 0 <= b.value < 32 else None
-            r = self._p(b, 9) if rhs is not None else f"({self._p(b, 9)} & {mask})"
-            return f"{self._p(a, 12)} {op} {r}", 12
+        if op in ("/", "%", "<<", ">>") and (kind.is_integer or op == "%"):
+            # passes.legalize turns these D3D ops into primitives (GLSL declares none native).
+            return self.error(f"'{op}' on '{lt}' was not legalized for GLSL", e.span), _ATOM
         prec = _PREC[op]
         # Left-associative: the right operand needs parentheses at equal precedence.
         return f"{self._p(a, prec - 1)} {op} {self._p(b, prec)}", prec
@@ -424,48 +455,35 @@ class ExprWriter:
     def _intrinsic(self, e: ir.Intrinsic) -> tuple[str, int]:
         name = e.name
         args = e.args
+        spelling = native_spelling(name, *(a.type for a in args))
+        if spelling is None:
+            return self.error(f"intrinsic '{name}' was not legalized for GLSL", e.span), _ATOM
         if name == "mul":
             return self._mul(e)
-        if name == "transpose":
-            if is_flat_matrix(e.type):
-                return self._e(args[0])
-            return f"transpose({self.expr(args[0])})", _ATOM
-        if name == "determinant" and is_flat_matrix(args[0].type):
-            return self._e(args[0])
-        if name == "abs" and scalar_of(e.type).kind is ScalarKind.UINT:
-            return self._e(args[0])
-        if name == "dot" and scalar_of(args[0].type).kind.is_float and \
-                isinstance(args[0].type, Vector) and args[0].type.size > 1:
-            return f"dot({self.expr(args[0])}, {self.expr(args[1])})", _ATOM
-        if name in ("min", "max", "clamp") and not scalar_of(e.type).kind.is_float \
-                and not isinstance(e.type, Matrix):
-            inner = ", ".join(self.expr(a) for a in args)
-            if name == "clamp":
-                a, lo, hi = (self.expr(x) for x in args)
-                return f"min(max({a}, {lo}), {hi})", _ATOM
-            return f"{name}({inner})", _ATOM
-        d = INTRINSICS.get(name)
-        if d is None:
-            return self.error(f"intrinsic '{name}' has no GLSL translation", e.span), _ATOM
+        if spelling in _INFIX:
+            prec = _PREC[spelling]
+            return f"{self._p(args[0], prec - 1)} {spelling} {self._p(args[1], prec)}", prec
+        if spelling == "()":  # a conversion primitive: the constructor of the result type
+            return f"{self.type_name(e.type, e.span)}({self.expr(args[0])})", _ATOM
+        flat = is_flat_matrix(args[0].type) or (
+            isinstance(args[0].type, Vector) and args[0].type.size == 1) or \
+            isinstance(args[0].type, Scalar)
+        if name in ("transpose", "determinant") and is_flat_matrix(args[0].type):
+            return self._e(args[0])  # a 1xN matrix is held as its vector of components
+        if name in ("all", "any") and flat:
+            return self._e(args[0])  # a bool scalar is its own all/any
         mats = [a for a in args if isinstance(a.type, Matrix) and not is_flat_matrix(a.type)]
-        if mats and name not in ("determinant",):
-            return self._matrix_columns(e, d.glsl), _ATOM
-        return self._apply(d.glsl, [self.expr(a) for a in args],
-                           [a.type for a in args], e.type), _ATOM
+        template = f"{spelling}({', '.join(f'{{{i}}}' for i in range(len(args)))})"
+        if mats and name not in ("determinant", "transpose"):  # component-wise on matrices
+            return self._matrix_columns(e, template), _ATOM
+        return template.format(*(self.expr(a) for a in args)), _ATOM
 
-    def _apply(self, template: str, texts: list[str], types: list[Type], result: Type) -> str:
-        fn = template.split("(", 1)[0]
-        if fn.startswith("hlsl_"):
-            define_for(self.helpers, fn, [self.type_name(t) for t in types], types,
-                       self.type_name(result), result, self.type_name)
-        return template.format(*texts)
 
     def _matrix_columns(self, e: ir.Intrinsic, template: str) -> str:
         """A component-wise intrinsic on matrices: GLSL built-ins take vectors, so apply it
         column by column in a helper."""
         t = e.args[0].type
         assert isinstance(t, Matrix)
-        col = Vector(t.scalar, t.cols)
         gl = self.type_name(t)
         params = [(self.type_name(a.type), f"a{i}") for i, a in enumerate(e.args)]
         rt = e.type
@@ -473,9 +491,7 @@ class ExprWriter:
         for c in range(t.rows):
             texts = [f"a{i}[{c}]" if isinstance(a.type, Matrix) else f"a{i}"
                      for i, a in enumerate(e.args)]
-            types = [col if isinstance(a.type, Matrix) else a.type for a in e.args]
-            rcol = Vector(scalar_of(rt), t.cols)
-            cols.append(self._apply(template, texts, types, rcol))
+            cols.append(template.format(*texts))
         fn = template.split("(", 1)[0]
         hname = fn if fn.startswith("hlsl_") else f"hlsl_{fn}"
         name = self.helpers.define(hname, gl if isinstance(rt, Matrix) else self.type_name(rt),
@@ -483,48 +499,12 @@ class ExprWriter:
         return f"{name}({', '.join(self.expr(a) for a in e.args)})"
 
     def _mul(self, e: ir.Intrinsic) -> tuple[str, int]:
+        # Only full products reach here (`mul.mat`: no dimension of 1; the table expands the
+        # rest into dot products).  GLSL holds every HLSL matrix transposed, and
+        # (A B)^T = B^T A^T, so mul(a, b) is b * a, a vector acting as a row on the left and
+        # as a column on the right alike.
         a, b = e.args
-        at, bt = a.type, b.type
-        if isinstance(at, Scalar) or isinstance(bt, Scalar):
-            if isinstance(at, Scalar) and isinstance(bt, Scalar):
-                return f"{self._p(a, 13)} * {self._p(b, 14)}", 14
-            return f"{self._p(a, 13)} * {self._p(b, 14)}", 14
-        if isinstance(at, Vector) and isinstance(bt, Vector):
-            return self._intrinsic(ir.Intrinsic("dot", (a, b), e.type, e.span))
-        flat = is_flat_matrix(at) or is_flat_matrix(bt) or \
-            (isinstance(at, Vector) and at.size == 1) or (isinstance(bt, Vector) and bt.size == 1)
-        if not flat:
-            # With GLSL holding every HLSL matrix transposed, mul(a, b) is b * a.
-            return f"{self._p(b, 13)} * {self._p(a, 14)}", 14
-        # Shapes with a 1: spell the products out in a helper, row by column.
-        am = _as_matrix(at, left=True)
-        bm = _as_matrix(bt, left=False)
-        ag, bg, rg = self.type_name(at), self.type_name(bt), self.type_name(e.type)
-        R, K, C = am.rows, am.cols, bm.cols
-
-        def elem(name, t, mt, r, c):
-            if isinstance(t, Vector):
-                return name if t.size == 1 else f"{name}.{_COMP[r if mt.cols == 1 else c]}"
-            return self._elem(name, t, r, c)
-
-        comps = []
-        for r in range(R):
-            for c in range(C):
-                comps.append(" + ".join(f"{elem('a', at, am, r, k)} * {elem('b', bt, bm, k, c)}"
-                                        for k in range(K)))
-        body = f"return {rg}({', '.join(comps)});" if len(comps) > 1 else f"return {comps[0]};"
-        hname = f"hlsl_mul_{R}x{K}_{K}x{C}"
-        name = self.helpers.define(hname, rg, [(ag, "a"), (bg, "b")], body)
-        return f"{name}({self.expr(a)}, {self.expr(b)})", _ATOM
-
-
-def _as_matrix(t: Type, left: bool) -> Matrix:
-    """The matrix shape a mul operand acts as: a left vector is a row, a right one a column."""
-    if isinstance(t, Matrix):
-        return t
-    n = t.size if isinstance(t, Vector) else 1
-    s = scalar_of(t)
-    return Matrix(s, 1, n) if left else Matrix(s, n, 1)
+        return f"{self._p(b, 13)} * {self._p(a, 14)}", 14
 
 
 def _float_text(v: float, single: bool = False) -> str:

@@ -2,9 +2,17 @@
 
 The GLSL writer keeps every HLSL name (structs, fields, functions, locals) unless it clashes
 with a GLSL keyword, a reserved word, a built-in type or function the shader could shadow, a
-`gl_` name, a name with two consecutive underscores (reserved by GLSL), or a name the writer
-itself generates (`hlsl_*` helpers, `*_regs` cbuffer arrays).  A clashing name gets the stable
-suffix `_` (then `_1`, `_2`, ... if that is taken too), and the rename is reported.
+`gl_` name, a name with two consecutive underscores (reserved by GLSL), or a name in the
+writer's own reserved space (`hlsl_*` helpers, `hlslc_*` generated names, `*_regs` cbuffer
+arrays).  A clashing name gets the stable suffix `_` (then `_1`, `_2`, ... if that is taken
+too) -- or, for a reserved prefix, which no suffix frees, the prefix `u_` -- and the rename is
+reported.
+
+Invariant: one `Namer` tree per emitted module.  User names go through `Namer.fresh`, which
+never hands out a reserved-space name; names the backend itself introduces (the compute
+wrapper's buffers and lane index, the stage interface's varyings, loop flags) go through
+`Namer.generated`, which draws from the same pool of taken names, so the two can never
+collide whatever the HLSL calls its identifiers.
 """
 
 from __future__ import annotations
@@ -64,6 +72,11 @@ memoryBarrierImage groupMemoryBarrier
 
 RESERVED: frozenset[str] = frozenset((_KEYWORDS + _BUILTINS).split())
 
+# Names only the backend may spell: helpers (`glsl_helpers`) and generated names.
+HELPER_PREFIX = "hlsl_"
+GENERATED_PREFIX = "hlslc_"
+_PREFIXES = ("gl_", HELPER_PREFIX, GENERATED_PREFIX)
+
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 
 
@@ -71,8 +84,7 @@ def is_reserved(name: str) -> bool:
     """True when `name` may not appear as a user identifier in the emitted GLSL."""
     return (
         name in RESERVED
-        or name.startswith("gl_")
-        or name.startswith("hlsl_")
+        or name.startswith(_PREFIXES)
         or name.endswith("_regs")
         or "__" in name
         or not _IDENT.match(name)
@@ -98,6 +110,8 @@ class Namer:
                 base = "v" + base
         while "__" in base:
             base = base.replace("__", "_")
+        if base.startswith(_PREFIXES):
+            base = "u_" + base  # a suffix cannot free a reserved prefix
         candidate = base
         if is_reserved(candidate) or candidate in self.taken:
             candidate = base.rstrip("_") + "_"
@@ -108,6 +122,22 @@ class Namer:
         self.taken.add(candidate)
         if candidate != name and report:
             self.renames[name] = candidate
+        return candidate
+
+    def generated(self, name: str) -> str:
+        """A name the backend introduces: `name` itself when it is free and not reserved by
+        GLSL (`v_TEXCOORD0`, `out_Target0`), else `hlslc_name` (then with a suffix), which no
+        user name can take.  Never reported as a rename."""
+        if name not in RESERVED and not name.startswith("gl_") and "__" not in name \
+                and _IDENT.match(name) and name not in self.taken:
+            self.taken.add(name)
+            return name
+        base = name if name.startswith(GENERATED_PREFIX) else GENERATED_PREFIX + name
+        candidate, n = base, 1
+        while candidate in self.taken:
+            candidate = f"{base}_{n}"
+            n += 1
+        self.taken.add(candidate)
         return candidate
 
     def child(self) -> Namer:

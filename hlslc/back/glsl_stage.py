@@ -1,10 +1,17 @@
 """The GLSL stage interface: the generated `main` that feeds an entry point its inputs.
 
 Stage: part of the GLSL backend (`hlslc.back.glsl`).  An HLSL entry point stays an ordinary
-GLSL function; `write_main` writes the `void main()` around it for a vertex or pixel shader
-(the compute wrapper of `hlslc.run.gl` plays the same role for `load_function`).  It flattens
+GLSL function; `write_main` writes the `void main()` around it for a vertex, pixel or compute
+shader (`glsl_compute` plays the same role for `hlslc.run.gl.load_function`).  It flattens
 every parameter and the return value into semantic leaves, declares one `in`/`out` variable
 per leaf, copies them into locals, calls the entry and stores its results.
+
+A `main` writer sees the GLSL writer only through `WriterSurface` (defined here, implemented
+by `glsl.GlslWriter`), so this module imports nothing of the writer's: the module being
+written, GLSL types and zero values, the names the writer gave functions, fields and
+globals, the module namer's `main_namer()` (every name `main` introduces -- locals and
+interface variables -- comes from it, so none can collide with an HLSL name), `declare` for
+global declarations, the reflection record `shader`, and `error`.
 
 Invariants: varying locations are fixed by the caller's `varyings` map or else assigned in
 sorted semantic order, so a VS and a PS compiled apart agree (`GlslShader.varying_locations`);
@@ -15,13 +22,34 @@ cannot express is a `CompileError` with the HLSL span, never a silent change.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
+from hlslc.back.glsl_names import Namer
 from hlslc.ir import nodes as ir
 from hlslc.ir.types import ScalarKind, Struct, Type, Vector, Void, scalar_of
 
+TYPE_CHECKING = False  # (not typing's: `hlslc compile` never imports typing, ~3 ms)
 if TYPE_CHECKING:
-    from hlslc.back.glsl import GlslWriter
+    from typing import Any, Protocol
+else:
+    Protocol = object  # a structural type for checkers; at run time documentation only
+
+
+class WriterSurface(Protocol):
+    """What a `main` writer may use of the GLSL writer (`glsl.GlslWriter` provides it)."""
+
+    module: ir.Module
+    shader: Any  # glsl.GlslShader: its inputs/outputs lists are the stage reflection
+    varyings: dict[str, int] | None
+    remap_depth: bool
+
+    def type_name(self, t: Type, span=None) -> str: ...
+    def decl(self, t: Type, name: str, span=None) -> str: ...
+    def zero(self, t: Type) -> str: ...
+    def func_name(self, sig: ir.Signature) -> str: ...
+    def field_name(self, struct: Struct, name: str) -> str: ...
+    def global_name(self, var: ir.Var) -> str: ...
+    def main_namer(self) -> Namer: ...
+    def declare(self, text: str) -> None: ...
+    def error(self, msg: str, span) -> str: ...
 
 
 def normalize_semantic(sem: str) -> str:
@@ -45,11 +73,11 @@ def numthreads(entry: ir.Signature) -> tuple[int, int, int]:
     return 1, 1, 1
 
 
-def _leaves(w: GlslWriter, t: Type, sem: str | None, path: str, span):
+def _leaves(w: WriterSurface, t: Type, sem: str | None, path: str, span):
     """(semantic, access path suffix, type) for every stage-interface leaf of a value."""
     if isinstance(t, Struct):
         for f in t.fields:
-            fname = w.field_names.get((t.name, f.name), f.name)
+            fname = w.field_name(t, f.name)
             yield from _leaves(w, f.type, f.semantic, f"{path}.{fname}", span)
         return
     if sem is None:
@@ -58,12 +86,15 @@ def _leaves(w: GlslWriter, t: Type, sem: str | None, path: str, span):
     yield normalize_semantic(sem), path, t
 
 
-def write_main(w: GlslWriter) -> str:
-    """`void main()` for `w.m`'s entry; its in/out declarations go to `w.interface_decls`."""
-    sig = w.m.entry
-    stage = w.m.stage
+def write_main(w: WriterSurface) -> str:
+    """`void main()` for the module's entry; its in/out declarations go to `w.declare`."""
+    sig = w.module.entry
+    stage = w.module.stage
     span = sig.span
-    namer = w.globals.child()
+    namer = w.main_namer()
+    if stage == "cs":
+        x, y, z = numthreads(sig)
+        w.declare(f"layout(local_size_x = {x}, local_size_y = {y}, local_size_z = {z}) in;\n")
     ins: list = []
     outs: list = []
     for p in sig.params:
@@ -105,7 +136,7 @@ def write_main(w: GlslWriter) -> str:
                 vs_loc += 1
                 src = vname
             elif stage == "ps" and not sem.startswith("SV_"):
-                vname = f"v_{sem}"
+                vname = namer.generated(f"v_{sem}")
                 flat = "flat " if not scalar_of(t).kind.is_float else ""
                 decls.append(f"layout(location = {locs[sem]}) {flat}in {g} {vname};")
                 w.shader.inputs.append((sem, locs[sem], vname, g))
@@ -124,9 +155,9 @@ def write_main(w: GlslWriter) -> str:
             local_of[p] = lname
             body.append(f"    {w.decl(p.var.type, lname)};")
             args.append(lname)
-    call = f"{w.func_names[sig]}({', '.join(args)})"
+    call = f"{w.func_name(sig)}({', '.join(args)})"
     if ret_leaves:
-        rname = namer.fresh("result", report=False)
+        rname = namer.generated("result")
         body.append(f"    {w.decl(sig.return_type, rname)} = {call};")
         outs.append((None, ret_leaves))
     else:
@@ -136,7 +167,7 @@ def write_main(w: GlslWriter) -> str:
         base = rname if p is None else local_of[p]
         for sem, path, t in leaves:
             g = w.type_name(t)
-            dst = _output(w, sem, t, g, locs, decls, span)
+            dst = _output(w, namer, sem, t, g, locs, decls, span)
             val = f"{base}{path}"
             if sem == "SV_Position":
                 body.append(f"    gl_Position = {val};")
@@ -144,13 +175,14 @@ def write_main(w: GlslWriter) -> str:
                     body.append("    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;")
             elif dst:
                 body.append(f"    {dst} = {val};")
-    w.interface_decls += decls
+    for d in decls:
+        w.declare(d)
     return "\n".join(["void main()", "{"] + body + ["}"]) + "\n"
 
 
-def _builtin_input(w: GlslWriter, sem: str, t: Type, span) -> str:
+def _builtin_input(w: WriterSurface, sem: str, t: Type, span) -> str:
     """The GLSL built-in a system-value input reads, converted to the parameter's type."""
-    stage = w.m.stage
+    stage = w.module.stage
     g = w.type_name(t)
     n = t.size if isinstance(t, Vector) else 1
     table = {
@@ -172,10 +204,11 @@ def _builtin_input(w: GlslWriter, sem: str, t: Type, span) -> str:
     return f"{g}({src})" if not src.startswith(g + "(") else src
 
 
-def _output(w: GlslWriter, sem: str, t: Type, g: str, locs, decls, span) -> str | None:
+def _output(w: WriterSurface, namer: Namer, sem: str, t: Type, g: str, locs, decls,
+            span) -> str | None:
     """Declares (in `decls`) and records the output variable for one leaf; its name, or None
     for `SV_Position`, which `write_main` stores into `gl_Position` itself."""
-    stage = w.m.stage
+    stage = w.module.stage
     if sem == "SV_Position" and stage == "vs":
         w.shader.outputs.append((sem, None, "gl_Position", g))
         return None
@@ -183,13 +216,13 @@ def _output(w: GlslWriter, sem: str, t: Type, g: str, locs, decls, span) -> str 
         if scalar_of(t).kind is ScalarKind.BOOL:
             return w.error(f"bool varying '{sem}' has no GLSL equivalent", span)
         flat = "flat " if not scalar_of(t).kind.is_float else ""
-        name = f"v_{sem}"
+        name = namer.generated(f"v_{sem}")
         decls.append(f"layout(location = {locs[sem]}) {flat}out {g} {name};")
         w.shader.outputs.append((sem, locs[sem], name, g))
         return name
     if stage == "ps" and sem.startswith("SV_Target"):
         n = int(sem[9:] or 0)
-        name = f"out_Target{n}"
+        name = namer.generated(f"out_Target{n}")
         decls.append(f"layout(location = {n}) out {g} {name};")
         w.shader.outputs.append((sem, n, name, g))
         return name

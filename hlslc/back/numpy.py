@@ -8,8 +8,9 @@ tuple (value if non-void, then every out/inout parameter in order), or None.  Th
 those of `hlslc.run.np_rt` (lanes on the last axis, lane-invariant values with one lane).
 
 This module holds the module writer and the statement writer (masks, merges, control flow);
-`numpy_expr` the expression writer (its base class) and memo sites, `numpy_uniform` the
-lane-invariance analyses, `numpy_names` every name that reaches the text.
+`numpy_expr` the expression writer (its base class) and memo sites, `numpy_batch` loops run
+with the iteration as an array axis (also a base class), `numpy_uniform` the lane-invariance
+and loop-independence analyses, `numpy_names` every name that reaches the text.
 
 Invariants:
 * No loop over lanes, ever.  Divergent control flow runs under masks: an `if` on a per-lane
@@ -21,6 +22,9 @@ Invariants:
 * Assignments merge with the mask only when some lane that is inactive here will read the
   variable again (it is declared outside a divergent construct that parks lanes); lanes that
   returned never read locals again, so code after `if (d > r) return 0;` runs unmasked.
+* A lane-invariant loop whose iterations are independent except for `r = r + e` reductions
+  (proved by `numpy_uniform.batch_plan`) may run its body once with the iteration as an array
+  axis (`numpy_batch`; opt-in, `BATCH_LOOPS`), with the plain loop's results bit for bit.
 * Maximal lane-invariant expressions and lane-invariant calls are memoized per evaluator call
   (`ExprWriter._memo`, the cache `g['#u']`), keyed by the identity of what they read;
   they are evaluated where they stand, so the cache changes no value, only how often.
@@ -31,10 +35,10 @@ Invariants:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
+from hlslc.back.numpy_batch import BatchCtx, BatchWriter
 from hlslc.back.numpy_expr import ExprWriter
 from hlslc.back.numpy_names import (
+    batched_name,
     check_ident,
     const_name,
     func_name,
@@ -44,6 +48,8 @@ from hlslc.back.numpy_names import (
 )
 from hlslc.back.numpy_uniform import (
     Uniformity,
+    batch_plan,
+    batch_safe,
     contains,
     discarding,
     memo_params,
@@ -61,6 +67,9 @@ from hlslc.ir.types import (
     scalar_of,
     value_shape,
 )
+from hlslc.ir.walk import statements
+from hlslc.record import Record, field
+from hlslc.source import Span
 
 _KIND_CODE = {ScalarKind.BOOL: "b", ScalarKind.INT: "i", ScalarKind.UINT: "u",
               ScalarKind.HALF: "f", ScalarKind.FLOAT: "f", ScalarKind.DOUBLE: "f"}
@@ -70,15 +79,38 @@ NONE_ACTIVE = "<no lane>"  # statically no active lane, Python control continues
 EXITED = "<exited>"  # Python control left (return/break/continue emitted)
 
 
+# Loops whose iterations are independent (numpy_uniform.batch_plan) may run with the iteration
+# as an array axis (numpy_batch).  Off by default: on the reference PS it measured no faster
+# than the plain loops (docs/performance.md, both columns), at float64 with many lights slower.
+# Read when a module is emitted (`hlslc.run.np` caches the text per module object).
+BATCH_LOOPS = False
+
+
 def emit_numpy(module: ir.Module, *, fp: str = "d3d") -> str:
     """The Python source of `module` for the NumPy runtime (see the module docstring)."""
     if fp not in ("d3d", "ieee"):
         raise ValueError(f"fp must be 'd3d' or 'ieee', not {fp!r}")
-    return _ModuleWriter(module, fp).write()
+    from hlslc.passes.pipeline import prepare
+
+    return _ModuleWriter(prepare(module, "numpy"), fp).write()
 
 
 def emit_for_cli(module: ir.Module, args) -> str:
     return emit_numpy(module, fp=getattr(args, "fp", None) or "d3d")
+
+
+def function_loops(fn: ir.Function) -> list[ir.Loop]:
+    """The loops of `fn` in source order: `rt.runaway(function, k)` names the k-th."""
+    return [s for s in statements(fn.body) if isinstance(s, ir.Loop)]
+
+
+def loop_span(module: ir.Module, function: str, loop: int) -> Span | None:
+    """The HLSL span of the loop a `LoopLimitError(function, loop)` names."""
+    for fn in module.functions:
+        if func_name(fn.sig.name, fn.sig.overload) == function:
+            loops = function_loops(fn)
+            return loops[loop].span if loop < len(loops) else None
+    return None
 
 
 def kind_code(t: Type) -> str:
@@ -100,6 +132,12 @@ class _ModuleWriter:
         self.discarding = discarding(module)
         self.memo_params = memo_params(module, self.written_statics, self.discarding)
         self.sites = 0  # memo sites, numbered in emission order (deterministic)
+        self.batch_safe = batch_safe(module, self.written_statics)
+        self.batched_lines: list[str] = []
+        self.batched_names: dict[str, str] = {}
+        # Functions a batched loop calls, in the order first asked for: their `bf_*` copies.
+        self.batched_fns: dict[int, ir.Function] = {}
+        self.by_sig = {id(f.sig): f for f in module.functions}
 
     def write(self) -> str:
         bodies: list[str] = []
@@ -107,6 +145,11 @@ class _ModuleWriter:
         bodies.append(gw.write_globals(self.module.globals))
         for fn in self.module.functions:
             bodies.append(_FunctionWriter(self, fn).write())
+        done = 0
+        while done < len(self.batched_fns):  # writing a copy may ask for its callees' copies
+            fn = list(self.batched_fns.values())[done]
+            bodies.append(_FunctionWriter(self, fn, batched=True).write())
+            done += 1
         head = [
             f'"""NumPy module generated by hlslc (fp mode {self.fp}); do not edit.',
             "",
@@ -116,7 +159,7 @@ class _ModuleWriter:
             f"FP = {self.fp!r}",
             "",
         ]
-        parts = head + self.const_lines + self.zero_lines
+        parts = head + self.const_lines + self.zero_lines + self.batched_lines
         return "\n".join(parts) + "\n\n\n" + "\n\n\n".join(bodies) + "\n"
 
     def const(self, t: Type, value) -> str:
@@ -134,6 +177,20 @@ class _ModuleWriter:
             self.consts[key] = name
             self.const_lines.append(f"{name} = rt.const({kind!r}, {number_literal(value)})")
         return name
+
+    def batched(self, name: str) -> str:
+        """The module-level copy of constant or zero value `name` with lanes (1, 1)."""
+        b = self.batched_names.get(name)
+        if b is None:
+            b = batched_name(name)
+            self.batched_names[name] = b
+            self.batched_lines.append(f"{b} = rt.ax({name})")
+        return b
+
+    def batched_callee(self, sig: ir.Signature) -> str:
+        """The name of the two-lane-axis copy of `sig`'s function (written by `write`)."""
+        self.batched_fns.setdefault(id(sig), self.by_sig[id(sig)])
+        return batched_name(func_name(sig.name, sig.overload))
 
     def zero(self, t: Type) -> str:
         """A module-level zero value of `t` (shared: values are never changed in place)."""
@@ -156,18 +213,17 @@ class _ModuleWriter:
 
 
 
-@dataclass
-class _LoopCtx:
+class _LoopCtx(Record, frozen=False):
     varying: bool
     div_inside: int  # div_depth of the loop's own level
     mask_var: str | None  # the running loop mask (None: the loop never changes the mask)
     cont_var: str | None = None
     exit_var: str | None = None
     step: ir.Block | None = None
+    loop: ir.Loop | None = None
 
 
-@dataclass
-class _FunctionWriter(ExprWriter):
+class _FunctionWriter(BatchWriter, ExprWriter, Record, frozen=False):
     mw: _ModuleWriter
     fn: ir.Function | None
     lines: list[str] = field(default_factory=list)
@@ -184,8 +240,13 @@ class _FunctionWriter(ExprWriter):
     uses_rv: bool = False
     temps: int = 0
     loops: list[_LoopCtx] = field(default_factory=list)
+    batched: bool = False  # writing the `bf_*` copy (lanes (K, L)) of the function
+    bmode: BatchCtx | None = None  # see hlslc.back.numpy_batch
+    loop_numbers: dict[int, int] | None = None  # id(Loop) -> its number in function_loops
 
     def __post_init__(self) -> None:
+        if self.batched:
+            self.bmode = BatchCtx("g")
         self.u = Uniformity(self.fn, self.mw.written_statics)
         # The memo analysis: what may be computed once per evaluator call (see `_memo`).
         self.mu = None
@@ -237,11 +298,14 @@ class _FunctionWriter(ExprWriter):
             if p.direction is not ir.ParamDir.OUT:
                 params.append(n)
         check_ident(sig.name)
-        head = f"def {func_name(sig.name, sig.overload)}(g, m{''.join(', ' + p for p in params)}):"
+        fname = func_name(sig.name, sig.overload)
+        if self.batched:
+            fname = batched_name(fname)
+        head = f"def {fname}(g, m{''.join(', ' + p for p in params)}):"
         self.lines = [head]
         for p in sig.params:
             if p.direction is ir.ParamDir.OUT:
-                self.line(f"{self.name(p.var)} = {self.mw.zero(p.var.type)}")
+                self.line(f"{self.name(p.var)} = {self.zero(p.var.type)}")
         body_start = len(self.lines)
         self.mask = "m"
         self.block(self.fn.body, top=True)
@@ -259,7 +323,7 @@ class _FunctionWriter(ExprWriter):
         sig = self.fn.sig
         parts = []
         if sig.return_type.hlsl != "void":
-            parts.append(value if value is not None else self.mw.zero(sig.return_type))
+            parts.append(value if value is not None else self.zero(sig.return_type))
         parts += [self.name(p.var) for p in sig.params if p.direction is not ir.ParamDir.IN]
         if not parts:
             return "None"
@@ -272,7 +336,7 @@ class _FunctionWriter(ExprWriter):
         sig = self.fn.sig
         if sig.return_type.hlsl != "void":
             if value is None:
-                zero = self.mw.zero(sig.return_type)
+                zero = self.zero(sig.return_type)
                 value = f"rt.fin(rv, {zero})" if self.uses_rv else zero
             elif self.uses_rv:
                 value = f"rt.ret(rv, {self._mask_code()}, {value})"
@@ -304,7 +368,7 @@ class _FunctionWriter(ExprWriter):
     def s_Declare(self, s: ir.Declare) -> None:
         n = self.name(s.var)
         self.depth_of[id(s.var)] = self.depth
-        value = self.expr(s.init) if s.init is not None else self.mw.zero(s.var.type)
+        value = self.expr(s.init) if s.init is not None else self.zero(s.var.type)
         self.line(f"{n} = {value}")
 
     def need_merge(self, v: ir.Var) -> bool:
@@ -316,6 +380,10 @@ class _FunctionWriter(ExprWriter):
         return d <= self.park_level or (self.retired and id(v) in self.out_params)
 
     def s_Assign(self, s: ir.Assign) -> None:
+        b = self.bmode
+        if b is not None and b.plan is not None and id(s) in b.plan.reductions:
+            self._reduce(s, b)
+            return
         self.assign(s.target, self.expr(s.value))
 
     def assign(self, target: ir.Expr, value: str) -> None:
@@ -372,8 +440,11 @@ class _FunctionWriter(ExprWriter):
         uniform = not self.mw.written_statics and id(callee) not in self.mw.discarding and \
             all(self.u.uniform(a) for a in ins)
         mask = "None" if uniform else self._mask_code()
-        call = f"{func_name(callee.name, callee.overload)}(g, {mask}" + \
-            "".join(", " + a for a in args) + ")"
+        if self.bmode is not None:
+            call = f"{self.mw.batched_callee(callee)}({self.bmode.g}, {mask}"
+        else:
+            call = f"{func_name(callee.name, callee.overload)}(g, {mask}"
+        call += "".join(", " + a for a in args) + ")"
         has_value = callee.return_type.hlsl != "void"
         outs = [(a, p) for a, p in zip(s.args, callee.params, strict=True)
                 if p.direction is not ir.ParamDir.IN]
@@ -507,6 +578,11 @@ class _FunctionWriter(ExprWriter):
         return out
 
     def s_Loop(self, s: ir.Loop) -> None:
+        if self.bmode is None and self.fn is not None and BATCH_LOOPS:
+            plan = batch_plan(s, self.u, self.mw.batch_safe)
+            if plan is not None:
+                self._batched_loop(s, plan)
+                return
         varying = self.u.loop_varying.get(id(s), True)
         m_in = self.mask
         has_exit = contains(s.body, (ir.Return, ir.Discard)) or \
@@ -518,7 +594,7 @@ class _FunctionWriter(ExprWriter):
         if varying:
             lm = self.temp("lm")
             self.line(f"{lm} = rt.live(g, {self._mask_code()})")
-            ctx = _LoopCtx(True, self.div_depth + 1, lm, step=s.step)
+            ctx = _LoopCtx(True, self.div_depth + 1, lm, step=s.step, loop=s)
             if has_exit:
                 ctx.exit_var = self.temp("lx")
                 self.line(f"{ctx.exit_var} = None")
@@ -530,7 +606,7 @@ class _FunctionWriter(ExprWriter):
             if has_exit:
                 lm = self.temp("lm")
                 self.line(f"{lm} = {self._mask_code()}")
-            ctx = _LoopCtx(False, self.div_depth, lm, step=s.step)
+            ctx = _LoopCtx(False, self.div_depth, lm, step=s.step, loop=s)
         if has_cont and varying:
             ctx.cont_var = self.temp("ct")
         self.loops.append(ctx)
@@ -553,7 +629,8 @@ class _FunctionWriter(ExprWriter):
             self.line("pass")
         self.indent -= 1
         self.line("else:")
-        self.line("    rt.runaway()")
+        fname = func_name(self.fn.sig.name, self.fn.sig.overload)
+        self.line(f"    rt.runaway({fname!r}, {self._loop_number(s)})")
         self.loops.pop()
         if varying:
             self.div_depth -= 1
@@ -566,6 +643,11 @@ class _FunctionWriter(ExprWriter):
             self.mask = lm
         else:
             self.mask = m_in
+
+    def _loop_number(self, s: ir.Loop) -> int:
+        if self.loop_numbers is None:
+            self.loop_numbers = {id(x): k for k, x in enumerate(function_loops(self.fn))}
+        return self.loop_numbers[id(s)]
 
     def _loop_test(self, s: ir.Loop, ctx: _LoopCtx) -> None:
         self.block(s.cond_prelude)
@@ -646,10 +728,14 @@ class _FunctionWriter(ExprWriter):
             self.line(f"{ctx.cont_var} = rt.acc({ctx.cont_var}, {self._mask_code()})")
             self.mask = NONE_ACTIVE
             return
-        # A lane-invariant continue: run the step here, then Python's continue.
+        # A lane-invariant continue: run the step here, then Python's continue.  A do/while
+        # tests its condition after the step, and Python's continue would skip that test (a
+        # loop that never ends, or a condition's side effect lost): test it here too.
         if ctx.mask_var is not None and self.mask != ctx.mask_var:
             self.line(f"{ctx.mask_var} = {self._mask_code()}")
         self.block(ctx.step)
+        if self.mask is not EXITED and not ctx.loop.test_first:
+            self._loop_test(ctx.loop, ctx)
         if self.mask is not EXITED:
             self.line("continue")
         self.mask = EXITED

@@ -15,6 +15,9 @@ Invariants:
 * Nothing of a lazily chosen arm (`c ? a : b` on a lane-invariant scalar, a Python
   conditional) is memoized: memo lines would run before the condition.
 * Names come only from `hlslc.back.numpy_names`, numbers only from `number_literal`.
+* An intrinsic is a call of the runtime method `NATIVE` names for it; the module it gets was
+  legalized against that table (`passes.pipeline.prepare(module, "numpy")`), so no other
+  intrinsic, integer `/` `%`, float `%` or shift reaches it (each raises if one does).
 """
 
 from __future__ import annotations
@@ -22,7 +25,7 @@ from __future__ import annotations
 from hlslc.back.numpy_names import check_ident, key_literal
 from hlslc.back.numpy_uniform import cheap
 from hlslc.ir import nodes as ir
-from hlslc.ir.intrinsics import INTRINSICS
+from hlslc.ir.intrinsics import INTRINSICS, PRIMITIVES
 from hlslc.ir.types import (
     Array,
     Matrix,
@@ -35,9 +38,23 @@ from hlslc.ir.types import (
     value_shape,
 )
 from hlslc.ir.walk import nodes
+from hlslc.passes.legalize import capability_names
+
+# Capability declaration (see passes.pipeline): the intrinsics, D3D ops and primitives of
+# `hlslc.ir.intrinsics` the runtime has with exactly their D3D semantics -> the method of
+# `hlslc.run.np_rt.Runtime` emitted code calls.  NumPy's fmin/fmax are IEEE minNum/maxNum,
+# D3D's min/max ('ieee' mode swaps in minimum/maximum); `pow` keeps its float32 fast
+# paths; `normalize` and `length` are DXC's v * rsqrt(dot(v, v)) and sqrt(dot(v, v)) up to rounding.
+# "bool_matrices": bool matrices exist, so no expansion needs to go row by row.
+NATIVE: dict[str, str] = {name: name for name in (
+    "abs", "acos", "all", "any", "asin", "atan", "ceil", "cos", "cross", "determinant", "dot",
+    "exp", "exp2", "floor", "isinf", "isnan", "length", "log", "log2", "max", "min", "mul",
+    "normalize", "pow", "round", "sin", "sqrt", "tan", "transpose", "trunc",
+    "raw_udiv", "raw_umod", "raw_shl", "raw_shr", "raw_ftoi", "raw_ftou", "raw_atan2",
+    "bool_matrices")}
 
 _ELEMENTWISE = frozenset(
-    name for name, d in INTRINSICS.items()
+    name for name, d in {**INTRINSICS, **PRIMITIVES}.items()
     if d.params and all(p in ("T", "Tf") for p in d.params) and d.result in ("T", "B", "I"))
 
 
@@ -167,15 +184,10 @@ class ExprWriter:
             return f"({a} & {b})"
         if op == "||":
             return f"({a} | {b})"
-        if op == "/":
-            return f"({a} / {b})" if kind.is_float else f"rt.idiv({a}, {b})"
-        if op == "%":
-            return f"rt.fmod({a}, {b})" if kind.is_float else f"rt.imod({a}, {b})"
-        if op == "<<":
-            return f"rt.shl({a}, {b})"
-        if op == ">>":
-            return f"rt.shr({a}, {b})"
-        raise ValueError(f"unknown binary operator {op!r}")
+        if op == "/" and kind.is_float:
+            return f"({a} / {b})"
+        # Integer / and %, float % and shifts are D3D ops: passes.legalize expanded them.
+        raise ValueError(f"binary operator {op!r} on {e.lhs.type} was not legalized")
 
     def e_Select(self, e: ir.Select) -> str:
         c = self.expr(e.cond)
@@ -230,10 +242,11 @@ class ExprWriter:
         return f"rt.vec({value_shape(t)!r}, {', '.join(args)})"
 
     def e_Intrinsic(self, e: ir.Intrinsic) -> str:
-        d = INTRINSICS.get(e.name)
-        if d is None:
-            raise ValueError(f"unknown intrinsic {e.name!r}")
-        fn = check_ident(d.numpy)
+        spelling = next((NATIVE[n] for n in capability_names(e.name, *(a.type for a in e.args))
+                         if n in NATIVE), None)
+        if spelling is None:
+            raise ValueError(f"intrinsic {e.name!r} was not legalized for NumPy")
+        fn = check_ident(spelling)
         if e.name in _ELEMENTWISE and len(e.args) > 1:
             full = [a for a in e.args if not isinstance(a, ir.Splat)]
             if full:

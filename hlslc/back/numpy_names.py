@@ -5,9 +5,11 @@ identifier that matched `IDENT` (ASCII `[A-Za-z_][A-Za-z0-9_]*`) plus a fixed pr
 HLSL name can be a Python keyword, builtin, dunder or one of the module's own globals
 (`rt`, `f_*`, `k*_*`, `z_*`): variables are `v_NAME` (`v2_NAME`, `v3_NAME`... for a second and
 later variable of the same name in one function), functions `f_NAME` (`f2_NAME`... for
-overloads), constants `k<kind>_<number>`, zero values `z_<n>`; temporaries and masks (`t1`,
-`m1`, `rv`, `lm1`, ...) contain no underscore after a single letter prefix, so they never
-collide with a prefixed name.  Struct fields and global names appear only as string
+overloads), constants `k<kind>_<number>`, zero values `z_<n>`, and `b` before any of the last
+three for its copy whose lanes are two axes (`bf_NAME`, `bkf_1p0`, `bz_1`: code of a loop run
+with its iterations as an array axis); temporaries and masks (`t1`, `m1`, `rv`, `lm1`,
+`gb1`, ...) contain no underscore after a letter prefix, so they never collide with a
+prefixed name.  Struct fields and global names appear only as string
 literals (`repr` of a validated identifier).  Numbers appear only through `number_literal`.
 """
 
@@ -78,3 +80,10 @@ def const_name(kind: str, value) -> str:
     if not IDENT.match(name) or keyword.iskeyword(name):
         raise UnsafeName(f"bad constant name {name!r}")
     return name
+
+
+def batched_name(name: str) -> str:
+    """The name of the two-lane-axis copy of a function, constant or zero value (`bf_NAME`)."""
+    if not IDENT.match(name) or "_" not in name:
+        raise UnsafeName(f"not a generated name: {name!r}")
+    return "b" + name

@@ -16,6 +16,9 @@ and which expressions may be memoized once per evaluator call.
   assumption can only make cache lookups miss, never change a value.
 * `written_statics`, `discarding`: ids of static globals some function assigns (per-lane
   variables), and of signatures of functions that may `discard` (an effect: never memoized).
+* `batch_plan(loop, u, safe)`: whether a lane-invariant loop's iterations are independent
+  except for `r = r + e` reductions (then `numpy_batch` runs them as an array axis), and
+  `batch_safe(module)`: the functions whose code is correct with lanes of two axes.
 * `cheap`, `root_var`, `has_divergent_exit`, `contains`: small structural queries.
 
 Invariants: results are sets and dicts of ids used only for membership tests, never iterated
@@ -25,6 +28,7 @@ into output, so the emitted text stays deterministic.
 from __future__ import annotations
 
 from hlslc.ir import nodes as ir
+from hlslc.ir.types import Array, Struct
 from hlslc.ir.walk import nodes, statements
 
 
@@ -239,3 +243,225 @@ def contains(body: ir.Stmt, kinds, own_loop_only: bool = False) -> bool:
             stack.extend((s.cond_prelude, s.body, s.step))
     return False
 
+
+
+# --- loops evaluated with the iteration as an array axis ----------------------------------------
+
+# Runtime functions that read a value's rank (its type) off `ndim` or take the lane count from
+# the last axis alone: they need lanes to be one axis, so code using them is never batched.
+_RANK_BOUND_INTRINSICS = frozenset({"mul", "all", "any"})
+
+
+class BatchPlan:
+    """How `hlslc.back.numpy` evaluates one loop with its iterations as an array axis.
+
+    `counters`: the variables the step assigns (their values are enumerated first);
+    `reductions`: id(Assign) -> (variable, addend, variable first) for each `r = r + e`;
+    `locals`: ids of the variables the body declares; `tainted`: ids of the variables whose
+    value differs between iterations (the counters and body locals computed from them)."""
+
+    __slots__ = ("counters", "reductions", "locals", "tainted")
+
+    def __init__(self, counters, reductions, locals_, tainted) -> None:
+        self.counters = counters
+        self.reductions = reductions
+        self.locals = locals_
+        self.tainted = tainted
+
+
+def _reads(e: ir.Expr) -> set[int]:
+    return {id(x.var) for x in nodes(e) if isinstance(x, ir.Load)}
+
+
+def _rank_bound(e: ir.Expr, u: Uniformity) -> bool:
+    """An expression whose NumPy code needs the lanes to be one axis (see `batch_safe`)."""
+    for x in nodes(e):
+        if isinstance(x, ir.Intrinsic) and x.name in _RANK_BOUND_INTRINSICS:
+            return True
+        if isinstance(x, ir.Construct) and not isinstance(x.type, (Struct, Array)):
+            return True  # rt.vec counts lanes on the last axis
+        if isinstance(x, ir.Index) and not isinstance(x.index, ir.Literal) and \
+                not u.uniform(x.index):
+            return True  # rt.gather
+    return False
+
+
+def _plain_target(t: ir.Expr) -> bool:
+    """Targets rewritten without rt.seti/setc/scatter (which count lanes on the last axis)."""
+    while isinstance(t, ir.Member):
+        t = t.base
+    return isinstance(t, ir.Load)
+
+
+def batch_safe(module: ir.Module, written: set[int]) -> frozenset[int]:
+    """ids of the signatures of functions whose emitted code is correct whatever the shape of
+    the lane part of their values, so a batched loop may call them with lanes (K, L): no
+    discard (an effect per lane), no static writes, none of `_rank_bound`, only plain
+    assignment targets; and every callee batch-safe too (a greatest fixpoint)."""
+    if written:
+        return frozenset()
+    by_sig = {id(f.sig): f for f in module.functions}
+    ok: set[int] = set()
+    for k, f in by_sig.items():
+        u = Uniformity(f, written)
+        bad = False
+        for s in statements(f.body):
+            if isinstance(s, ir.Discard):
+                bad = True
+            elif isinstance(s, ir.Assign):
+                bad = not _plain_target(s.target)
+            elif isinstance(s, ir.Call):
+                bad = any(not _plain_target(a) for a, p in zip(s.args, s.callee.params,
+                                                               strict=True)
+                          if p.direction is not ir.ParamDir.IN)
+            if not bad:
+                bad = any(isinstance(x, ir.Expr) and _rank_bound(x, u)
+                          for x in _stmt_exprs(s))
+            if bad:
+                break
+        if not bad:
+            ok.add(k)
+    changed = True
+    while changed:
+        changed = False
+        for k in sorted(ok, key=lambda k: by_sig[k].sig.name):
+            f = by_sig[k]
+            if any(isinstance(s, ir.Call) and id(s.callee) not in ok
+                   for s in statements(f.body)):
+                ok.discard(k)
+                changed = True
+    return frozenset(ok)
+
+
+def _stmt_exprs(s: ir.Stmt):
+    """The expressions directly under statement `s` (not those of nested statements)."""
+    if isinstance(s, ir.Declare):
+        return [s.init] if s.init is not None else []
+    if isinstance(s, ir.Assign):
+        return [s.target, s.value]
+    if isinstance(s, ir.Call):
+        return list(s.args)
+    if isinstance(s, ir.If):
+        return [s.cond]
+    if isinstance(s, ir.Loop):
+        return [s.cond] if s.cond is not None else []
+    if isinstance(s, ir.Return):
+        return [s.value] if s.value is not None else []
+    return []
+
+
+def _reduction(s: ir.Assign):
+    """(variable, addend, variable first) when `s` is `r = r + e` or `r = e + r`."""
+    if not isinstance(s.target, ir.Load) or not isinstance(s.value, ir.Binary) or \
+            s.value.op != "+":
+        return None
+    v = s.target.var
+    lhs, rhs = s.value.lhs, s.value.rhs
+    if isinstance(lhs, ir.Load) and lhs.var is v and id(v) not in _reads(rhs):
+        return v, rhs, True
+    if isinstance(rhs, ir.Load) and rhs.var is v and id(v) not in _reads(lhs):
+        return v, lhs, False
+    return None
+
+
+def batch_plan(loop: ir.Loop, u: Uniformity, safe: frozenset[int]) -> BatchPlan | None:
+    """A plan when `loop`'s iterations are independent except for `r = r + e` reductions, so
+    they can run at once with the iteration as an array axis; None keeps the plain loop.
+
+    Proved here: the loop is lane-invariant (`u`) and tests first with no condition prelude;
+    the step only assigns locals (the counters) that the body does not assign, and neither
+    the step nor the condition reads what the body writes, so the iterations' counter values
+    can be enumerated before the body runs.  The body is straight-line (no if, loop, break,
+    continue, return or discard), assigns only its own locals (plain targets) and
+    reductions; a reduction's variable is read nowhere else in the body; every callee is
+    batch-safe.  Counter-dependent values never reach Python control flow (no lazy select on
+    them) and index only through `rt.at_iter` (a lane-invariant index)."""
+    if u.loop_varying.get(id(loop), True) or not loop.test_first or loop.cond is None or \
+            loop.cond_prelude.stmts:
+        return None
+    counters: list[ir.Var] = []
+    for s in loop.step.stmts:
+        if not isinstance(s, ir.Assign) or not isinstance(s.target, ir.Load) or \
+                s.target.var.kind is not ir.VarKind.LOCAL:
+            return None
+        if s.target.var not in counters:
+            counters.append(s.target.var)
+    counter_ids = {id(v) for v in counters}
+    if not counters:
+        return None
+    locals_: set[int] = set()
+    reductions: dict[int, tuple] = {}
+    reduced: set[int] = set()
+    tainted = set(counter_ids)
+    stmts = []
+    stack: list[ir.Stmt] = [loop.body]
+    while stack:  # the body in source order; only blocks may nest
+        s = stack.pop()
+        if isinstance(s, ir.Block):
+            stack.extend(reversed(s.stmts))
+            continue
+        if not isinstance(s, (ir.Declare, ir.Assign, ir.Call)):
+            return None
+        stmts.append(s)
+    for s in stmts:
+        if any(_rank_bound(x, u) or _counter_control(x, u, tainted)
+               for x in _stmt_exprs(s)):
+            return None
+        if isinstance(s, ir.Declare):
+            locals_.add(id(s.var))
+            if s.init is not None and _reads(s.init) & tainted:
+                tainted.add(id(s.var))
+        elif isinstance(s, ir.Assign):
+            red = _reduction(s)
+            root = root_var(s.target)
+            if red is not None and id(red[0]) not in locals_ and \
+                    red[0].kind is ir.VarKind.LOCAL:
+                if id(red[0]) in reduced or id(red[0]) in counter_ids:
+                    return None
+                reduced.add(id(red[0]))
+                reductions[id(s)] = red
+                continue
+            if root is None or id(root) not in locals_ or not _plain_target(s.target):
+                return None
+            if (_reads(s.value) | _reads(s.target)) & tainted:
+                tainted.add(id(root))
+        else:
+            if id(s.callee) not in safe:
+                return None
+            reads: set[int] = set()
+            for a, p in zip(s.args, s.callee.params, strict=True):
+                if p.direction is not ir.ParamDir.IN:
+                    root = root_var(a)
+                    if root is None or id(root) not in locals_ or not _plain_target(a):
+                        return None
+                reads |= _reads(a)
+            outs = [root_var(a) for a, p in zip(s.args, s.callee.params, strict=True)
+                    if p.direction is not ir.ParamDir.IN]
+            if s.result is not None:
+                if id(s.result) not in locals_:
+                    return None
+                outs.append(s.result)
+            if reads & tainted:
+                tainted.update(id(v) for v in outs)
+    # A reduction variable is read only by its own update; the step and the condition read
+    # nothing the body writes.
+    for s in stmts:
+        for x in _stmt_exprs(s):
+            if _reads(x) & reduced and id(s) not in reductions:
+                return None
+    written = locals_ | reduced
+    for s in loop.step.stmts:
+        if _reads(s.value) & written:
+            return None
+    if _reads(loop.cond) & written:
+        return None
+    return BatchPlan(tuple(counters), reductions, frozenset(locals_), frozenset(tainted))
+
+
+def _counter_control(e: ir.Expr, u: Uniformity, tainted: set[int]) -> bool:
+    """A counter-dependent value that the emitted code would read as one Python value: the
+    condition of a lazy select, or a lane-invariant index that is not a literal."""
+    for x in nodes(e):
+        if isinstance(x, ir.Select) and u.uniform(x.cond) and _reads(x.cond) & tainted:
+            return True
+    return False

@@ -1,7 +1,19 @@
-"""Benchmark: the reference PS on llvmpipe, hlslc's GLSL vs glslang + SPIRV-Cross.
+"""Benchmark: the reference PS on the GL driver, hlslc vs glslang + SPIRV-Cross.
 
-Stage: benchmark (runs the GL runtime; changes nothing).  Default.hlsl's PS with 3
-directional lights shades a 1024x1024 full-screen pass.  Both fragment shaders get the same
+Stage: benchmark (runs the GL runtime; changes nothing).  Two sections.
+
+**Evaluation** (`hlslc eval --backend gl`'s path): `hlslc.run.gl.load_function(PS)` over
+2^20 lanes, the whole call timed -- input checks, cbuffer packing, uploads, dispatch and
+readback into NumPy arrays.  The baseline runs SPIRV-Cross's GLSL of the same PS (glslang
+`-D -V` on the HLSL, `spirv-cross --version 430`) in a compute shader: its varyings become
+globals filled from one storage buffer per input, its `main` is called per lane and its
+colour written to an output buffer; per call it packs its cbuffers from SPIRV-Cross's
+reflection, writes the same float32 lane arrays into buffers made once, dispatches and reads
+the output back with a plain `read()`.  The two run interleaved; medians are reported, with
+the largest difference between their results as a check that both compute the same thing.
+
+**Rendering**: Default.hlsl's PS with 3 directional lights shades a 1024x1024 full-screen
+pass.  Both fragment shaders get the same
 hand-written vertex shader (a full-screen triangle whose varyings are a plane facing the
 camera), the same framebuffer (RGBA32F) and cbuffer contents: hlslc's blocks from
 `pack_cbuffer` (d3d layout), SPIRV-Cross's from the member offsets its `--reflect` reports.
@@ -92,6 +104,16 @@ def _pack_reflected(ubo: dict, types: dict, values: dict) -> bytes:
     return bytes(buf)
 
 
+def _bind_reflected(ctx, reflect: dict, values: dict) -> list:
+    """SPIRV-Cross's uniform blocks packed from its reflection and bound; the new buffers."""
+    bufs = []
+    for ubo in reflect["ubos"]:
+        b = ctx.buffer(_pack_reflected(ubo, reflect["types"], values))
+        b.bind_to_uniform_block(ubo["binding"])
+        bufs.append(b)
+    return bufs
+
+
 def _ours():
     from hlslc.back.glsl import emit_glsl
     from hlslc.compiler import Options, compile_file
@@ -102,11 +124,106 @@ def _ours():
     return shader, time.perf_counter() - t0
 
 
+# --- evaluation: load_function vs SPIRV-Cross's GLSL in a compute shader ----------------------
+
+_VARYING = re.compile(r"layout\(location = (\d+)\) in (float|vec[234]) (\w+);")
+
+
+def _baseline_compute(frag: str) -> tuple[str, list[tuple[str, int]]]:
+    """SPIRV-Cross's fragment shader as a compute shader; returns the source and, per input
+    buffer (bindings 3, 4, ...), the varying's GLSL name and component count."""
+    inputs = []
+    decls = ["layout(local_size_x = 64) in;", "uniform uint lane_count;"]
+    loads = []
+    for k, (_loc, gtype, name) in enumerate(_VARYING.findall(frag)):
+        n = 1 if gtype == "float" else int(gtype[-1])
+        inputs.append((name, n))
+        decls.append(f"layout(std430, binding = {3 + k}) readonly buffer In{k} "
+                     f"{{ float in{k}[]; }};")
+        comps = ", ".join(f"in{k}[{n}u * i + {c}u]" for c in range(n))
+        loads.append(f"    {name} = {gtype}({comps});")
+    decls.append("layout(std430, binding = 2) writeonly buffer Out { vec4 out_color[]; };")
+    body = _VARYING.sub(lambda m: f"{m.group(2)} {m.group(3)};", frag)
+    body = re.sub(r"layout\(location = 0\) out vec4 (\w+);", r"vec4 \1;", body)
+    out_name = re.search(r"^vec4 (\w+);", body, re.M).group(1)
+    body = body.replace("void main()", "void frag_main()")
+    first, _, rest = body.partition("\n")
+    main = ["void main()", "{", "    uint i = gl_GlobalInvocationID.x;",
+            "    if (i >= lane_count)", "        return;", *loads, "    frag_main();",
+            f"    out_color[i] = {out_name};", "}"]
+    return "\n".join([first, *decls, rest, *main]) + "\n", inputs
+
+
+def run_eval(quick: bool) -> str:
+    from hlslc.bench import header
+    from hlslc.bench.numpy_bench import compile_ps, lanes, scene
+    from hlslc.bench.timing import interleaved_medians
+    from hlslc.run.gl import get_context, load_function
+
+    n = 1 << 20
+    repeat = 5 if quick else 15
+    ctx = get_context()
+    values = scene(3, 0, 0)
+    x = lanes(n)
+    ev = load_function(compile_ps((3, 0, 0)), "PS")
+    with tempfile.TemporaryDirectory() as tmp:
+        frag, reflect, _ = _spirv_cross_ps(tmp)
+    src, inputs = _baseline_compute(frag)
+    prog = ctx.compute_shader(src)
+    in_bufs = [ctx.buffer(reserve=n * c * 4) for _, c in inputs]
+    out_buf = ctx.buffer(reserve=n * 16)
+    keys = [name.replace("_", ".", 1) for name, _ in inputs]  # pin_PosW -> pin.PosW
+    got: dict[str, np.ndarray] = {}
+
+    def baseline():
+        ubos = _bind_reflected(ctx, reflect, values)
+        for k, (buf, key) in enumerate(zip(in_bufs, keys, strict=True)):
+            buf.write(x[key])
+            buf.bind_to_storage_buffer(3 + k)
+        out_buf.bind_to_storage_buffer(2)
+        prog["lane_count"].value = n
+        prog.run(group_x=(n + 63) // 64)
+        got["baseline"] = np.frombuffer(out_buf.read(), np.float32).reshape(n, 4)
+        for b in ubos:
+            b.release()
+
+    def ours():
+        got["hlslc"] = ev(x, values)["return"]
+
+    med = interleaved_medians({"hlslc": ours, "baseline": baseline}, repeat, warmup=2)
+    diff = float(np.max(np.abs(got["hlslc"] - got["baseline"])))
+    for o in (*in_bufs, out_buf, prog):
+        o.release()
+    renderer = ctx.info.get("GL_RENDERER", "?")
+    ratio = med["hlslc"] / med["baseline"]
+    return "\n".join([
+        header("GL evaluation: `load_function` vs SPIRV-Cross's GLSL in a compute shader"),
+        f"Default.hlsl PS, 3 directional lights, 2^20 lanes (float32) on `{renderer}` "
+        f"(GL {ctx.info.get('GL_VERSION', '?')}); median of {repeat} calls each, "
+        "interleaved, after 2 warm-up calls.  Both include uploads and readback.",
+        "",
+        "| evaluator | one call (median) |",
+        "|---|---|",
+        f"| hlslc `load_function(PS)` (`hlslc eval --backend gl`) | "
+        f"{med['hlslc'] * 1e3:.1f} ms |",
+        f"| SPIRV-Cross GLSL in a compute shader, plain write + read | "
+        f"{med['baseline'] * 1e3:.1f} ms |",
+        "",
+        f"hlslc / baseline: **{ratio:.2f}x** (target: at most 1.0x).  Largest difference "
+        f"between the two results: {diff:.2e}.",
+        "",
+    ])
+
+
 def run(quick: bool) -> str:
+    return run_eval(quick) + "\n" + run_render(quick)
+
+
+def run_render(quick: bool) -> str:
     import moderngl
 
+    from hlslc.reference.scene import reference_scene
     from hlslc.run.gl import bind_uniforms, get_context
-    from reference.scene import reference_scene
 
     ctx = get_context()
     frames = 7 if quick else 25
@@ -128,15 +245,7 @@ def run(quick: bool) -> str:
     variants["hlslc"] = (ours_prog, lambda: bind_uniforms(ctx, [ours], values))
     sc_prog = ctx.program(vertex_shader=_vertex_shader(sc_vary), fragment_shader=sc_src)
 
-    def bind_sc():
-        bufs = []
-        for ubo in reflect["ubos"]:
-            b = ctx.buffer(_pack_reflected(ubo, reflect["types"], values))
-            b.bind_to_uniform_block(ubo["binding"])
-            bufs.append(b)
-        return bufs
-
-    variants["glslang + SPIRV-Cross"] = (sc_prog, bind_sc)
+    variants["glslang + SPIRV-Cross"] = (sc_prog, lambda: _bind_reflected(ctx, reflect, values))
     vaos = {k: ctx.vertex_array(p, []) for k, (p, _) in variants.items()}
     times: dict[str, list[float]] = {k: [] for k in variants}
     images = {}

@@ -1,13 +1,15 @@
-"""NumPy backend benchmark: emitted code vs a hand-optimized NumPy version of the same shader.
+"""NumPy backend benchmark: emitted code vs hand-optimized NumPy versions of the same shader.
 
 The workload is reference/Default.hlsl's pixel shader (Luna's lighting) over 2^20 lanes, with
-3 directional lights and with 1 directional + 4 point + 4 spot lights.  The baseline,
-`hand_ps`, is written here by hand from the same formulas: chunked lanes, component-major
-buffers updated in place, uniform terms folded once per call, and the same float32
-flush-to-zero treatment of pow (so both compute D3D semantics).  Issue 5's target: the emitted
-code within 2x of the baseline at float32 for both light sets.  Also reported: float64 and
-float16 times, the peak memory of a 2^20-lane call, and a 2^24-lane run's peak RSS (it must
-stay under 2 GB, inputs included), measured in a subprocess via VmHWM.
+3 directional lights, 1 directional + 4 point + 4 spot, and 16 mixed lights (3 + 7 + 6), at
+float32 and float64.  The baselines are written here by hand from the same formulas (see
+"the hand-optimized baselines" below): one goes light by light with preallocated buffers, the
+other batches each kind of light as an array axis; the faster of the two is the baseline of
+each row.  The emitted code is timed as it ships (plain lights loops) and with its lights loops
+run with the iteration as an array axis (`hlslc.back.numpy.BATCH_LOOPS`), all four
+interleaved in one run (medians of CPU time).  Issue 10's target: emitted <= 1.25x the
+baseline.  Also reported: a 2^24-lane run's peak RSS (under 2 GB, inputs included), measured
+in a fresh process via VmHWM.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 
@@ -22,7 +25,9 @@ from hlslc.bench import REPO_ROOT, as_uploaded, header
 from hlslc.bench.timing import interleaved_medians
 
 SHADER = os.path.join(REPO_ROOT, "reference", "Default.hlsl")
-LIGHT_SETS = {"3 directional": (3, 0, 0), "1 dir + 4 point + 4 spot": (1, 4, 4)}
+TARGET = 1.25  # issue 10: emitted NumPy within 1.25x of the hand-optimized baseline
+LIGHT_SETS = {"3 directional": (3, 0, 0), "1 dir + 4 point + 4 spot": (1, 4, 4),
+              "16 mixed (3 dir + 7 point + 6 spot)": (3, 7, 6)}
 
 
 # --- the scene ---------------------------------------------------------------------------------
@@ -80,121 +85,276 @@ def compile_ps(counts: tuple[int, int, int]):
     return compile_file(SHADER, opts).module
 
 
-# --- the hand-optimized baseline ---------------------------------------------------------------
+# --- the hand-optimized baselines ---------------------------------------------------------------
+#
+# Two hand-written versions of the same PS; the benchmark reports the faster one for each light
+# set and dtype.  Both fold every uniform term once per call, work lanes-last in chunks with
+# preallocated buffers (`out=`, no temporaries in the light loops), skip what the scene makes
+# exact (the shadow factor is 1), and use the same D3D pow (float32: the base clamped where the
+# result would flush, one np.power pass; float64: np.power).  They compute the same lighting as
+# the shader up to rounding: tests/test_numpy_codegen.py checks both against
+# `reference.oracles.ps` in float64.
+
 
 _FLT_MIN = np.float32(1.1754944e-38)
 
 
-def _pow_ftz(x: np.ndarray, y: float, buf: np.ndarray) -> np.ndarray:
-    """x^y for x in [0, 1], y > 0 (uniform), float32 with D3D flush: clamp x where the result
-    would be subnormal (np.power's slow path) and zero those lanes."""
-    lo = np.float32(np.exp2(-125.0 / y))
-    np.maximum(x, lo, out=buf)
-    np.power(buf, np.float32(y), out=buf)
-    buf *= x >= lo
-    return buf
+def _pow_lo(y: float, f) -> np.floating:
+    """The base below which x^y < 2^-126 (so D3D flushes it to 0): the clamp of `_pow`."""
+    return f(max(np.exp2(-126.0 / y), float(_FLT_MIN)))
+
+
+def _pow(x: np.ndarray, y, lo, flush: bool, out: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """x^y for x >= 0 and a uniform y > 0, into `out`; float32: flushed as D3D does, without
+    np.power's slow paths (a zero base, subnormal results)."""
+    if not flush:
+        return np.power(x, y, out=out)
+    np.maximum(x, lo, out=out)
+    np.power(out, y, out=out)
+    np.greater_equal(x, lo, out=mask)
+    out *= mask
+    return out
+
+
+def _folded(u: dict, counts: tuple[int, int, int], dtype) -> dict:
+    """Every uniform term of the PS, computed once per call in `dtype`."""
+    f = np.dtype(dtype).type
+    albedo = np.asarray(u["gDiffuseAlbedo"], dtype)
+    r0 = np.asarray(u["gFresnelR0"], dtype)[:, None]
+    m = f(f(1) - f(u["gRoughness"])) * f(256)
+    lights = []
+    for k in range(sum(counts)):
+        light = u["gLights"][k]
+        kind = 0 if k < counts[0] else 1 if k < counts[0] + counts[1] else 2
+        start, end = f(light["FalloffStart"]), f(light["FalloffEnd"])
+        lights.append({
+            "kind": kind,
+            "strength": np.asarray(light["Strength"], dtype)[:, None],
+            "lv": -np.asarray(light["Direction"], dtype),  # the light vector of a directional
+            "dir": np.asarray(light["Direction"], dtype),
+            "pos": np.asarray(light["Position"], dtype)[:, None],
+            "end": end, "inv_range": f(1) / (end - start) if kind else f(0),
+            "spot": f(light["SpotPower"]), "spot_lo": _pow_lo(float(light["SpotPower"]) or 1.0, f),
+        })
+    return {"albedo": albedo, "r0": r0, "one_minus_r0": f(1) - r0, "m": m,
+            "m8": (m + f(8)) / f(8), "m_lo": _pow_lo(float(m) or 1.0, f),
+            "eye": np.asarray(u["gEyePosW"], dtype)[:, None],
+            "ambient": (np.asarray(u["gAmbientLight"], dtype) * albedo)[:3, None],
+            "diffuse": albedo[:3, None], "lights": lights}
+
+
+def _start(pos: np.ndarray, u: dict, counts: tuple[int, int, int], dtype):
+    """(dtype, its scalar type, the folded uniforms, the (4, N) output with alpha filled)."""
+    dtype = np.dtype(dtype)
+    c = _folded(u, counts, dtype)
+    out = np.empty((4, pos.shape[0]), dtype)
+    out[3] = c["albedo"][3]
+    return dtype, dtype.type, c, out
 
 
 def hand_ps(pos: np.ndarray, nrm: np.ndarray, u: dict, counts: tuple[int, int, int],
             dtype=np.float32, chunk: int = 16384) -> np.ndarray:
-    """Default.hlsl PS by hand: returns (N, 4)."""
-    num_dir, num_point, num_spot = counts
-    f = np.dtype(dtype).type
+    """Default.hlsl PS by hand, one light after another over a chunk of lanes: (N, 4)."""
+    dtype, f, c, out = _start(pos, u, counts, dtype)
+    flush = dtype == np.float32
     n_total = pos.shape[0]
-    out = np.empty((4, n_total), dtype)
-    albedo = np.asarray(u["gDiffuseAlbedo"], dtype)
-    r0 = np.asarray(u["gFresnelR0"], dtype)[:, None]
-    one_minus_r0 = f(1) - r0
-    m = f(f(1) - f(u["gRoughness"])) * f(256)
-    m8 = (m + f(8)) / f(8)
-    eye = np.asarray(u["gEyePosW"], dtype)[:, None]
-    ambient = np.asarray(u["gAmbientLight"], dtype) * albedo
-    diffuse = albedo[:3, None]
-    lights = u["gLights"]
-    flush = np.dtype(dtype) == np.float32
+    n = min(chunk, n_total)
+    nn, to_eye, acc, lv, h, fr, t3 = (np.empty((3, n), dtype) for _ in range(7))
+    d, ndotl, nh, spec, cos, f0, f5 = (np.empty(n, dtype) for _ in range(7))
+    mask = np.empty(n, bool)
     with np.errstate(all="ignore"):
         for s in range(0, n_total, chunk):
             e = min(n_total, s + chunk)
-            n = e - s
-            p = np.ascontiguousarray(pos[s:e].T, dtype=dtype)
-            nn = np.ascontiguousarray(nrm[s:e].T, dtype=dtype)
-            nn /= np.sqrt(np.einsum("ij,ij->j", nn, nn))
-            to_eye = eye - p
-            to_eye /= np.sqrt(np.einsum("ij,ij->j", to_eye, to_eye))
-            acc = np.zeros((3, n), dtype)
-            buf = np.empty(n, dtype)
-            for k in range(num_dir + num_point + num_spot):
-                light = lights[k]
-                if k < num_dir:
-                    lv = -np.asarray(light["Direction"], dtype)[:, None]
-                    ndotl = np.einsum("i,ij->j", lv[:, 0], nn)
+            k = e - s
+            if k != n:  # the last, shorter chunk: views of the buffers
+                nn, to_eye, acc, lv, h, fr, t3 = (b[:, :k] for b in (nn, to_eye, acc, lv, h,
+                                                                     fr, t3))
+                d, ndotl, nh, spec, cos, f0, f5, mask = (b[:k] for b in (d, ndotl, nh, spec,
+                                                                         cos, f0, f5, mask))
+                n = k
+            p = pos[s:e].T.astype(dtype)
+            nn[...] = nrm[s:e].T
+            np.einsum("ij,ij->j", nn, nn, out=d)
+            np.sqrt(d, out=d)
+            nn /= d
+            np.subtract(c["eye"], p, out=to_eye)
+            np.einsum("ij,ij->j", to_eye, to_eye, out=d)
+            np.sqrt(d, out=d)
+            to_eye /= d
+            acc[...] = c["ambient"]
+            for light in c["lights"]:
+                if light["kind"] == 0:
+                    lvec = light["lv"]
+                    np.einsum("i,ij->j", lvec, nn, out=ndotl)
                     np.maximum(ndotl, 0, out=ndotl)
-                    strength = np.asarray(light["Strength"], dtype)[:, None] * ndotl
-                    inside = None
+                    np.add(to_eye, lvec[:, None], out=h)
+                    lvv = None
                 else:
-                    lv = np.asarray(light["Position"], dtype)[:, None] - p
-                    d = np.sqrt(np.einsum("ij,ij->j", lv, lv))
+                    np.subtract(light["pos"], p, out=lv)
+                    np.einsum("ij,ij->j", lv, lv, out=d)
+                    np.sqrt(d, out=d)
                     lv /= d
-                    ndotl = np.einsum("ij,ij->j", lv, nn)
+                    np.einsum("ij,ij->j", lv, nn, out=ndotl)
                     np.maximum(ndotl, 0, out=ndotl)
-                    start, end = f(light["FalloffStart"]), f(light["FalloffEnd"])
-                    att = (end - d) / (end - start)
+                    np.subtract(light["end"], d, out=cos)  # attenuation
+                    cos *= light["inv_range"]
+                    np.clip(cos, 0, 1, out=cos)
+                    ndotl *= cos
+                    np.less_equal(d, light["end"], out=mask)  # d > FalloffEnd returns 0
+                    ndotl *= mask
+                    if light["kind"] == 2:
+                        np.einsum("i,ij->j", light["dir"], lv, out=cos)
+                        np.negative(cos, out=cos)
+                        np.maximum(cos, 0, out=cos)
+                        ndotl *= _pow(cos, light["spot"], light["spot_lo"], flush, f0, mask)
+                    np.add(to_eye, lv, out=h)
+                    lvv = lv
+                np.einsum("ij,ij->j", h, h, out=d)
+                np.sqrt(d, out=d)
+                h /= d
+                np.einsum("ij,ij->j", h, nn, out=nh)
+                np.maximum(nh, 0, out=nh)
+                _pow(nh, c["m"], c["m_lo"], flush, spec, mask)
+                spec *= c["m8"]
+                if lvv is None:
+                    np.einsum("ij,i->j", h, light["lv"], out=cos)
+                else:
+                    np.einsum("ij,ij->j", h, lvv, out=cos)
+                np.clip(cos, 0, 1, out=cos)
+                np.subtract(f(1), cos, out=f0)
+                np.multiply(f0, f0, out=f5)
+                f5 *= f5
+                f5 *= f0
+                np.multiply(c["one_minus_r0"], f5, out=fr)
+                fr += c["r0"]
+                fr *= spec
+                np.add(fr, f(1), out=t3)
+                fr /= t3
+                fr += c["diffuse"]
+                fr *= ndotl
+                fr *= light["strength"]
+                acc += fr
+            out[:3, s:e] = acc
+    return out.T
+
+
+def hand_ps_lights_axis(pos: np.ndarray, nrm: np.ndarray, u: dict,
+                        counts: tuple[int, int, int], dtype=np.float32,
+                        chunk: int = 4096) -> np.ndarray:
+    """Default.hlsl PS by hand with the lights as an array axis: each kind of light is one
+    (3, K, lanes) computation, batched dot products by einsum; smaller chunks keep the
+    K-times larger arrays in cache.  (N, 4)."""
+    dtype, f, c, out = _start(pos, u, counts, dtype)
+    flush = dtype == np.float32
+    n_total = pos.shape[0]
+    groups = []
+    for kind in (0, 1, 2):
+        ls = [x for x in c["lights"] if x["kind"] == kind]
+        if ls:
+            groups.append((kind, {
+                "strength": np.stack([x["strength"][:, 0] for x in ls], 1)[:, :, None],
+                "lv": np.stack([x["lv"] for x in ls], 1)[:, :, None],
+                "dir": np.stack([x["dir"] for x in ls], 1)[:, :, None],
+                "pos": np.stack([x["pos"][:, 0] for x in ls], 1)[:, :, None],
+                "end": np.array([x["end"] for x in ls], dtype)[:, None],
+                "inv_range": np.array([x["inv_range"] for x in ls], dtype)[:, None],
+                "spot": np.array([x["spot"] for x in ls], dtype)[:, None],
+                "spot_lo": np.array([x["spot_lo"] for x in ls], dtype)[:, None]}))
+    with np.errstate(all="ignore"):
+        for s in range(0, n_total, chunk):
+            e = min(n_total, s + chunk)
+            p = pos[s:e].T.astype(dtype)
+            nn = nrm[s:e].T.astype(dtype)
+            nn /= np.sqrt(np.einsum("ij,ij->j", nn, nn))
+            to_eye = c["eye"] - p
+            to_eye /= np.sqrt(np.einsum("ij,ij->j", to_eye, to_eye))
+            acc = np.repeat(c["ambient"], e - s, axis=1)
+            for kind, g in groups:
+                if kind == 0:
+                    lv = g["lv"]
+                    ndotl = np.einsum("ik,ij->kj", lv[:, :, 0], nn)
+                    np.maximum(ndotl, 0, out=ndotl)
+                    h = to_eye[:, None, :] + lv
+                else:
+                    lv = g["pos"] - p[:, None, :]
+                    d = np.sqrt(np.einsum("ikj,ikj->kj", lv, lv))
+                    lv /= d
+                    ndotl = np.einsum("ikj,ij->kj", lv, nn)
+                    np.maximum(ndotl, 0, out=ndotl)
+                    att = g["end"] - d
+                    att *= g["inv_range"]
                     np.clip(att, 0, 1, out=att)
                     ndotl *= att
-                    if k >= num_dir + num_point:
-                        cos_phi = -np.einsum("i,ij->j", np.asarray(light["Direction"], dtype), lv)
-                        np.maximum(cos_phi, 0, out=cos_phi)
-                        ndotl *= _pow_ftz(cos_phi, float(light["SpotPower"]), buf) if flush \
-                            else np.power(cos_phi, f(light["SpotPower"]))
-                    strength = np.asarray(light["Strength"], dtype)[:, None] * ndotl
-                    inside = d <= end
-                h = to_eye + lv
-                h /= np.sqrt(np.einsum("ij,ij->j", h, h))
-                nh = np.einsum("ij,ij->j", h, nn)
+                    ndotl *= d <= g["end"]
+                    if kind == 2:
+                        cs = np.einsum("ikj,ik->kj", lv, g["dir"][:, :, 0])
+                        np.negative(cs, out=cs)
+                        np.maximum(cs, 0, out=cs)
+                        ndotl *= _pow(cs, g["spot"], g["spot_lo"], flush, np.empty_like(cs),
+                                      np.empty(cs.shape, bool))
+                    h = to_eye[:, None, :] + lv
+                h /= np.sqrt(np.einsum("ikj,ikj->kj", h, h))
+                nh = np.einsum("ikj,ij->kj", h, nn)
                 np.maximum(nh, 0, out=nh)
-                spec = _pow_ftz(nh, float(m), buf) if flush else np.power(nh, m)
-                spec *= m8
-                c = np.einsum("ij,ij->j", h, lv)
-                np.clip(c, 0, 1, out=c)
-                f0 = f(1) - c
+                spec = _pow(nh, c["m"], c["m_lo"], flush, np.empty_like(nh),
+                            np.empty(nh.shape, bool))
+                spec *= c["m8"]
+                cs = np.einsum("ikj,ikj->kj", h, np.broadcast_to(lv, h.shape))
+                np.clip(cs, 0, 1, out=cs)
+                f0 = f(1) - cs
                 f5 = f0 * f0
                 f5 *= f5
                 f5 *= f0
-                fr = one_minus_r0 * f5
-                fr += r0
+                fr = c["one_minus_r0"][:, :, None] * f5
+                fr += c["r0"][:, :, None]
                 fr *= spec
                 fr /= fr + f(1)
-                fr += diffuse
-                fr *= strength
-                if inside is not None:
-                    fr *= inside
-                acc += fr
+                fr += c["diffuse"][:, :, None]
+                fr *= ndotl
+                fr *= g["strength"]
+                acc += fr.sum(axis=1)
             out[:3, s:e] = acc
-            out[:3, s:e] += ambient[:3, None]
-            out[3, s:e] = albedo[3]
     return out.T
+
+
+HAND = {"per light": hand_ps, "lights as an axis": hand_ps_lights_axis}
 
 
 # --- measurements ------------------------------------------------------------------------------
 
 
-def _time_pair(counts, n, dtype, repeat):
+def _evaluator(counts, dtype: str, batched: bool):
+    """The PS evaluator, its lights loops batched or plain (`hlslc.back.numpy.BATCH_LOOPS`)."""
+    import hlslc.back.numpy as numpy_backend
     from hlslc.run.np import load_function
 
-    module = compile_ps(counts)
+    saved = numpy_backend.BATCH_LOOPS
+    numpy_backend.BATCH_LOOPS = batched
+    try:
+        return load_function(compile_ps(counts), "PS", dtype=dtype)
+    finally:
+        numpy_backend.BATCH_LOOPS = saved
+
+
+def _time_set(counts, n, dtype, repeat) -> dict:
+    """Interleaved medians (seconds) of the emitted code (as shipped, and with its loops as an
+    axis) and both hand versions, plus the shipped code's max relative difference from the
+    float64 hand."""
     u = scene(*counts)
     inputs = lanes(n)
-    ev = load_function(module, "PS", dtype=dtype)
-    med = interleaved_medians({
-        "emitted": lambda: ev(inputs, u),
-        "hand": lambda: hand_ps(inputs["pin.PosW"], inputs["pin.NormalW"], u, counts, dtype),
-    }, repeat)
-    t_emit, t_hand = med["emitted"], med["hand"]
-    got = ev(inputs, u)["return"].astype(np.float64)
-    ref = hand_ps(inputs["pin.PosW"], inputs["pin.NormalW"], u, counts, np.float64)
+    evs = {"emitted": _evaluator(counts, dtype, False), "axis": _evaluator(counts, dtype, True)}
+    pos, nrm = inputs["pin.PosW"], inputs["pin.NormalW"]
+    fns = {name: (lambda ev=ev: ev(inputs, u)) for name, ev in evs.items()}
+    fns.update({name: (lambda fn=fn: fn(pos, nrm, u, counts, dtype)) for name, fn in HAND.items()})
+    # CPU time, not wall time: the machine is shared, and the evaluation is single-threaded
+    # NumPy, so its CPU time is its cost whatever else runs.
+    med = interleaved_medians(fns, repeat, clock=time.process_time)
+    got = evs["emitted"](inputs, u)["return"].astype(np.float64)
+    ref = hand_ps(pos, nrm, u, counts, np.float64)
     with np.errstate(all="ignore"):
         rel = np.abs(got - ref) / np.maximum(np.abs(ref), 1e-30)
-    return t_emit, t_hand, float(np.nanmax(rel))
+    med["rel"] = float(np.nanmax(rel))
+    return med
 
 
 def peak_memory_subprocess(n: int, counts=(3, 0, 0)) -> float:
@@ -216,27 +376,41 @@ def peak_memory_subprocess(n: int, counts=(3, 0, 0)) -> float:
 def run(quick: bool = False) -> str:
     n = 1 << (18 if quick else 20)
     repeat = 3 if quick else 7
+    hands = list(HAND)
     lines = [header("NumPy backend vs hand-optimized NumPy (reference PS)"), "",
-             f"{n} lanes of reference/Default.hlsl `PS`, median of {repeat} interleaved runs; "
-             "baseline: "
-             "`hand_ps` in hlslc/bench/numpy_bench.py.", "",
-             "| lights | dtype | emitted ns/lane | hand ns/lane | ratio | max rel diff |",
-             "|---|---|---|---|---|---|"]
+             f"{n} lanes of reference/Default.hlsl `PS`, median of {repeat} interleaved runs of "
+             "the four versions; CPU ns per lane (the machine is shared).  Baselines: "
+             "`hand_ps` (per light) and `hand_ps_lights_axis` in hlslc/bench/numpy_bench.py; "
+             "the ratio is emitted / the faster baseline (issue 10's target: at most "
+             f"{TARGET:.2f}).  The emitted code is timed through `hlslc.run.np.Evaluator` as "
+             "`hlslc eval` runs it -- inputs checked, converted to lanes-last chunks and "
+             "flushed (d3d float32), uniforms converted, outputs stored -- from the same "
+             "float32 (N, 3) inputs the hand versions read.", "",
+             "| lights | dtype | emitted | emitted, loops as an axis | hand, per light | "
+             "hand, lights as an axis | ratio | target | max rel diff |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for label, counts in LIGHT_SETS.items():
-        for dtype in ("float32", "float64", "float16"):
-            if quick and dtype == "float16":
-                continue
-            te, th, err = _time_pair(counts, n if dtype != "float16" else n // 4, dtype,
-                                     repeat)
-            lanes_n = n if dtype != "float16" else n // 4
-            lines.append(f"| {label} | {dtype} | {te * 1e9 / lanes_n:.1f} | "
-                         f"{th * 1e9 / lanes_n:.1f} | {te / th:.2f} | {err:.2e} |")
-    lines.append("")
+        for dtype in ("float32", "float64"):
+            med = _time_set(counts, n, dtype, repeat)
+            best = min(med[h] for h in hands)
+
+            def ns(t):
+                return f"{t * 1e9 / n:.1f}"
+
+            ratio = med["emitted"] / best
+            lines.append(f"| {label} | {dtype} | {ns(med['emitted'])} | {ns(med['axis'])} | "
+                         f"{ns(med[hands[0]])} | {ns(med[hands[1]])} | "
+                         f"{ratio:.3f} | {'met' if ratio <= TARGET else 'MISSES'} | "
+                         f"{med['rel']:.2e} |")
+    lines += ["", "max rel diff: the emitted code's result against the float64 hand version.",
+              ""]
     big = 1 << (20 if quick else 24)
-    mib = peak_memory_subprocess(big)
-    lines.append(f"Peak resident memory of a fresh process evaluating {big} lanes (3 directional "
-                 f"lights, float32, inputs and outputs included): {mib:.0f} MiB "
-                 f"(target: under 2048 MiB for 2^24 lanes).")
+    for counts in ((3, 0, 0), (3, 7, 6)):
+        mib = peak_memory_subprocess(big, counts)
+        lines.append(f"Peak resident memory of a fresh process evaluating {big} lanes "
+                     f"({counts[0]} dir + {counts[1]} point + {counts[2]} spot lights, float32, "
+                     f"inputs and outputs included): {mib:.0f} MiB (target: under 2048 MiB for "
+                     "2^24 lanes).")
     return "\n".join(lines) + "\n"
 
 

@@ -40,6 +40,8 @@ from hlslc.ir.types import (
 from hlslc.source import Span
 
 _UNIFIED = ("T", "Tf", "V", "Vf", "M", "Mf")
+_FIXED = {"f": scalar(ScalarKind.FLOAT), "f3": vector(ScalarKind.FLOAT, 3),
+          "f4": vector(ScalarKind.FLOAT, 4)}  # exact types; other kinds and sizes convert
 
 
 def _plural(n: int) -> str:
@@ -113,8 +115,8 @@ def resolve_intrinsic(defn: IntrinsicDef, args: list[ir.Expr], literal: list[boo
             converted.append(coerce(a, unified, diags, a.span))
         elif p == "S":
             converted.append(coerce(a, scalar(kind), diags, a.span))
-        elif p == "f3":
-            converted.append(coerce(a, vector(ScalarKind.FLOAT, 3), diags, a.span))
+        elif p in _FIXED:
+            converted.append(coerce(a, _FIXED[p], diags, a.span))
         else:  # 'A': any numeric value, taken as it is
             converted.append(a)
     if any(is_error(c) for c in converted):
@@ -134,8 +136,8 @@ def _result_type(pattern: str, unified: Type, kind: ScalarKind) -> Type:
         return scalar(kind)
     if pattern == "bool":
         return scalar(ScalarKind.BOOL)
-    if pattern == "f3":
-        return vector(ScalarKind.FLOAT, 3)
+    if pattern in _FIXED:
+        return _FIXED[pattern]
     if pattern == "MT":
         assert isinstance(unified, Matrix)
         return matrix(kind, unified.cols, unified.rows)

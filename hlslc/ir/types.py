@@ -108,11 +108,7 @@ class Array(Type):
 
     @property
     def hlsl(self) -> str:
-        base, dims = self, []
-        while isinstance(base, Array):
-            dims.append(base.length)
-            base = base.element
-        return base.hlsl + "".join(f"[{n}]" for n in dims)
+        return array_base(self).hlsl + "".join(f"[{n}]" for n in array_dims(self))
 
 
 class Field(Record):
@@ -232,14 +228,20 @@ def array_base(t: Type) -> Type:
     return t
 
 
-def value_shape(t: Type) -> tuple[int, ...]:
-    """Array dims, then the numeric shape: `float3x4 m[2]` -> (2, 3, 4).  This is the shape of
-    one value in the NPZ contract, the packer and the NumPy backend."""
+def array_dims(t: Type) -> tuple[int, ...]:
+    """The lengths of an array's dimensions, outermost first: `float a[2][3]` -> (2, 3); ()
+    for a non-array."""
     dims: list[int] = []
     while isinstance(t, Array):
         dims.append(t.length)
         t = t.element
-    return (*dims, *shape_of(t))
+    return tuple(dims)
+
+
+def value_shape(t: Type) -> tuple[int, ...]:
+    """Array dims, then the numeric shape: `float3x4 m[2]` -> (2, 3, 4).  This is the shape of
+    one value in the NPZ contract, the packer and the NumPy backend."""
+    return (*array_dims(t), *shape_of(array_base(t)))
 
 
 def with_shape(kind: ScalarKind, shape: tuple[int, ...]) -> Type:

@@ -12,6 +12,13 @@ flat leaves:
 Inputs are the `in` and `inout` parameters; outputs are 'return' (flattened the same way, so
 a struct result gives 'return.field') plus every `out`/`inout` parameter.  The lane count N
 is the common leading length of the inputs; a function without inputs runs one lane.
+
+A function that may execute `discard` (itself or through a callee, `passes.discard`) also
+returns 'discarded', a bool per lane, on both backends: True where the lane discarded.  The
+other outputs of a discarded lane are unspecified (GL returns at the `discard` with whatever
+the outputs held, NumPy keeps computing the lane under a mask); compare them only where
+'discarded' is False.  A function that may discard and has an output leaf named
+'discarded' is refused when it is loaded, since the two could not be told apart.
 """
 
 from __future__ import annotations
@@ -21,23 +28,22 @@ from collections.abc import Mapping
 import numpy as np
 
 from hlslc.ir import nodes as ir
-from hlslc.ir.types import Array, Scalar, ScalarKind, Struct, Type, scalar_of
+from hlslc.ir.types import Array, Scalar, ScalarKind, Struct, Type, array_base, scalar_of
 from hlslc.values import canonical_shape
 
 Leaf = tuple[str, Type]
 
+DISCARDED = "discarded"  # the output leaf that marks lanes which executed `discard`
+
 
 def leaves(prefix: str, t: Type) -> list[Leaf]:
     """The flat keys of a value of type `t` named `prefix`, in field/element order."""
-    base = t
-    while isinstance(base, Array):
-        base = base.element
     if isinstance(t, Struct):
         out: list[Leaf] = []
         for f in t.fields:
             out += leaves(f"{prefix}.{f.name}", f.type)
         return out
-    if isinstance(t, Array) and isinstance(base, Struct):
+    if isinstance(t, Array) and isinstance(array_base(t), Struct):
         out = []
         for i in range(t.length):
             out += leaves(f"{prefix}[{i}]", t.element)
@@ -63,16 +69,21 @@ def output_leaves(sig: ir.Signature) -> list[Leaf]:
     return out
 
 
+def check_discard_key(sig: ir.Signature) -> None:
+    """Refuse a discarding function whose own outputs include the 'discarded' leaf."""
+    if any(k == DISCARDED for k, _ in output_leaves(sig)):
+        raise ValueError(f"function '{sig.name}' may discard, and its output '{DISCARDED}' "
+                         "would hide the discard flag of the eval contract; rename that "
+                         "parameter")
+
+
 def leaf_shape(t: Type) -> tuple[int, ...]:
     """The per-lane shape of a leaf (the array has shape (N,) + this)."""
     return canonical_shape(t)
 
 
 def leaf_kind(t: Type) -> ScalarKind:
-    base = t
-    while isinstance(base, Array):
-        base = base.element
-    return scalar_of(base).kind
+    return scalar_of(array_base(t)).kind
 
 
 def _shape_text(shape: tuple[int, ...]) -> str:

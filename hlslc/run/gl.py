@@ -1,37 +1,45 @@
 """OpenGL runtime: run emitted GLSL on a real driver through moderngl (headless EGL).
 
-Stage: runtime.  Three services:
+Stage: runtime.  It runs what the GLSL backend wrote and writes no GLSL of its own.  Three
+services:
 
 * `get_context()` -- one cached OpenGL 4.3+ core context on EGL (Mesa llvmpipe here); when
   none can be made the error names what is missing (the moderngl package, libEGL, a driver).
-* `load_function(module, name)` -- an `Evaluator` (see docs/eval_contract) that runs one HLSL
-  function over N lanes: a generated compute shader reads each lane's inputs from a storage
-  buffer, calls the function, and writes return value and `out`/`inout` parameters to another.
-  Both buffers are plain arrays of 32-bit words with offsets this module chooses (an explicit
-  layout, no std430 rules involved), so integers and float bits come back exactly.
+* `load_function(module, name)` -- an `Evaluator` (the eval contract, `hlslc.run.contract`)
+  that runs one HLSL function over N lanes through the compute shader `back.glsl_compute`
+  writes.  Each input leaf is one region of a storage buffer (lane-major inside it), each
+  output leaf one region of another, so packing is one converting copy per leaf straight
+  into reused memory, and every output comes back as a view of one array read from GL.
 * `render(vs, ps, vertices, indices, uniforms, size)` -- draw with a VS+PS pair into a float32
   RGBA framebuffer and return it as an (h, w, 4) array, row 0 at the top (the D3D convention).
 
 Invariants: cbuffers are filled with `hlslc.layout.pack_cbuffer` (the d3d layout, padding
 poisoned) and bound at the bindings the GLSL writer reports; the lane order of outputs is the
-lane order of inputs.
+lane order of inputs.  Evaluation reuses GL objects: the compiled programs are cached per
+(module, function) and per source text, and one pool of storage and uniform buffers per
+context is grown when a call needs more and never re-created otherwise, so many evaluators
+in one context (the conformance runner) allocate almost nothing per call.  Results never
+alias the pool: each call reads its outputs into a fresh array.
 """
 
 from __future__ import annotations
 
-import dataclasses
+from collections import OrderedDict
 from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 
-from hlslc.back.glsl import GlslShader, emit_function_wrapper, emit_glsl, is_flat_matrix
+from hlslc.back.glsl import GlslShader, emit_glsl
+from hlslc.back.glsl_compute import LaneProgram, emit_lane_program
 from hlslc.ir import nodes as ir
-from hlslc.ir.types import Array, Matrix, ScalarKind, Struct, Type, Vector, array_base, scalar_of
+from hlslc.ir.types import ScalarKind
 from hlslc.layout import pack_cbuffer
+from hlslc.passes.discard import may_discard
+from hlslc.run import contract
 
 _CONTEXT = None
-LOCAL_SIZE = 64
+MAX_GROUPS_X = 65535  # the minimum GL_MAX_COMPUTE_WORK_GROUP_COUNT[0] GL 4.3 guarantees
 
 
 class GLUnavailable(RuntimeError):
@@ -58,65 +66,81 @@ def get_context():
     return _CONTEXT
 
 
-# --- lane leaves (the NPZ contract) -------------------------------------------------------------
+# --- reused GL objects ---------------------------------------------------------------------------
 
-def _leaves(t: Type, key: str):
-    """(key, numeric type or array of numeric) leaves of a value, per the eval contract."""
-    base = t
-    while isinstance(base, Array):
-        base = base.element
-    if isinstance(t, Struct):
-        for f in t.fields:
-            yield from _leaves(f.type, f"{key}.{f.name}")
-    elif isinstance(t, Array) and isinstance(base, Struct):
-        for i in range(t.length):
-            yield from _leaves(t.element, f"{key}[{i}]")
+class BufferPool:
+    """Buffers of one context reused across calls, keyed by role; grown (to the next power of
+    two) only when a call needs more bytes than the buffer has."""
+
+    def __init__(self, ctx) -> None:
+        self.ctx = ctx
+        self.buffers: dict[Any, Any] = {}
+
+    def get(self, role, nbytes: int):
+        buf = self.buffers.get(role)
+        if buf is None or buf.size < nbytes:
+            if buf is not None:
+                buf.release()
+            size = 1 << max(4, (max(nbytes, 16) - 1).bit_length())
+            buf = self.ctx.buffer(reserve=size)
+            self.buffers[role] = buf
+        return buf
+
+
+_POOLS: dict[int, BufferPool] = {}
+_PROGRAMS: OrderedDict[tuple[int, int], tuple[ir.Module, LaneProgram]] = OrderedDict()
+_COMPILED: OrderedDict[tuple[int, str], Any] = OrderedDict()
+_CACHE_SIZE = 64
+
+
+def buffer_pool(ctx) -> BufferPool:
+    pool = _POOLS.get(id(ctx))
+    if pool is None or pool.ctx is not ctx:
+        pool = _POOLS[id(ctx)] = BufferPool(ctx)
+    return pool
+
+
+def _lane_program(module: ir.Module, sig: ir.Signature) -> LaneProgram:
+    """The backend's compute wrapper for (module, function), cached (the module is kept
+    alive with its entry, so its id stays unique)."""
+    key = (id(module), id(sig))
+    hit = _PROGRAMS.get(key)
+    if hit is not None and hit[0] is module:
+        _PROGRAMS.move_to_end(key)
+        return hit[1]
+    discards = may_discard(module, sig)
+    if discards:
+        contract.check_discard_key(sig)
+    program = emit_lane_program(module, sig, contract.input_leaves(sig),
+                                contract.output_leaves(sig),
+                                contract.DISCARDED if discards else None)
+    _PROGRAMS[key] = (module, program)
+    while len(_PROGRAMS) > _CACHE_SIZE:
+        _PROGRAMS.popitem(last=False)
+    return program
+
+
+def _compiled(ctx, source: str):
+    key = (id(ctx), source)
+    prog = _COMPILED.get(key)
+    if prog is None:
+        try:
+            prog = ctx.compute_shader(source)
+        except Exception as exc:  # noqa: BLE001 -- the driver's compile log
+            raise RuntimeError(f"GL driver rejected the generated shader: {exc}\n"
+                               f"{source}") from exc
+        _COMPILED[key] = prog
+        while len(_COMPILED) > _CACHE_SIZE:
+            _COMPILED.popitem(last=False)[1].release()
     else:
-        yield key, t
+        _COMPILED.move_to_end(key)
+    return prog
 
 
-def _shape(t: Type) -> tuple[int, ...]:
-    if isinstance(t, Array):
-        return (t.length,) + _shape(t.element)
-    if isinstance(t, Vector):
-        return (t.size,)
-    if isinstance(t, Matrix):
-        return (t.rows, t.cols)
-    return ()
+# --- evaluation ----------------------------------------------------------------------------------
 
-
-def _base_kind(t: Type) -> ScalarKind:
-    return scalar_of(array_base(t)).kind
-
-
-def _words_per(kind: ScalarKind) -> int:
-    return 2 if kind is ScalarKind.DOUBLE else 1
-
-
-def _count(t: Type) -> int:
-    return int(np.prod(_shape(t), dtype=np.int64)) * _words_per(_base_kind(t))
-
-
-_NP = {ScalarKind.BOOL: np.bool_, ScalarKind.INT: np.int32, ScalarKind.UINT: np.uint32,
+_NP = {ScalarKind.BOOL: np.uint32, ScalarKind.INT: np.int32, ScalarKind.UINT: np.uint32,
        ScalarKind.HALF: np.float32, ScalarKind.FLOAT: np.float32, ScalarKind.DOUBLE: np.float64}
-
-
-@dataclasses.dataclass
-class _Slot:
-    key: str
-    type: Type
-    offset: int  # in 32-bit words within a lane
-    words: int
-
-
-def _plan(params: list[tuple[str, Type]]) -> tuple[list[_Slot], int]:
-    slots, off = [], 0
-    for name, t in params:
-        for key, lt in _leaves(t, name):
-            n = _count(lt)
-            slots.append(_Slot(key, lt, off, n))
-            off += n
-    return slots, off
 
 
 class Evaluator:
@@ -132,137 +156,72 @@ class Evaluator:
             raise ValueError(f"no function '{name}' in the module")
         self.signature = f.sig
         self.module = module
-        sig = f.sig
-        ins = [(p.var.name, p.var.type) for p in sig.params if p.direction is not ir.ParamDir.OUT]
-        outs = []
-        if not isinstance(sig.return_type, type(None)) and sig.return_type.hlsl != "void":
-            outs.append(("return", sig.return_type))
-        outs += [(p.var.name, p.var.type) for p in sig.params
-                 if p.direction is not ir.ParamDir.IN]
-        self.in_slots, self.in_words = _plan(ins)
-        self.out_slots, self.out_words = _plan(outs)
-        self.shader: GlslShader = emit_function_wrapper(module, sig, self._wrapper)
+        self.lanes: LaneProgram = _lane_program(module, f.sig)
+        self.shader: GlslShader = self.lanes.shader
+        self.discards = self.lanes.discards
         self.ctx = get_context()
-        try:
-            self.program = self.ctx.compute_shader(self.shader.source)
-        except Exception as exc:  # noqa: BLE001 -- the driver's compile log
-            raise RuntimeError(f"GL driver rejected the generated shader: {exc}\n"
-                               f"{self.shader.source}") from exc
-
-    # The compute wrapper, written with the GLSL writer's names and types.
-    def _wrapper(self, w) -> str:
-        sig = self.signature
-        lines = [
-            f"layout(local_size_x = {LOCAL_SIZE}) in;",
-            "layout(std430, binding = 0) readonly buffer LaneInputs { uint in_words[]; };",
-            "layout(std430, binding = 1) writeonly buffer LaneOutputs { uint out_words[]; };",
-            "uniform uint lane_count;",
-            "",
-            "void main()",
-            "{",
-            "    uint lane = gl_GlobalInvocationID.x;",
-            "    if (lane >= lane_count)",
-            "        return;",
-            f"    uint ib = lane * {max(self.in_words, 1)}u;",
-            f"    uint ob = lane * {max(self.out_words, 1)}u;",
-        ]
-        slot_of = {s.key: s for s in self.in_slots}
-        args = []
-        for i, p in enumerate(sig.params):
-            local = f"arg{i}"
-            args.append(local)
-            t = p.var.type
-            if p.direction is ir.ParamDir.OUT:
-                lines.append(f"    {w.decl(t, local)} = {w.zero(t)};")
-            else:
-                lines.append(f"    {w.decl(t, local)} = {self._read(w, t, p.var.name, slot_of)};")
-        call = f"{w.func_names[sig]}({', '.join(args)})"
-        if sig.return_type.hlsl != "void":
-            lines.append(f"    {w.decl(sig.return_type, 'ret')} = {call};")
-        else:
-            lines.append(f"    {call};")
-        out_of = {s.key: s for s in self.out_slots}
-        if sig.return_type.hlsl != "void":
-            self._write(w, sig.return_type, "return", "ret", out_of, lines)
-        for i, p in enumerate(sig.params):
-            if p.direction is not ir.ParamDir.IN:
-                self._write(w, p.var.type, p.var.name, f"arg{i}", out_of, lines)
-        lines.append("}")
-        return "\n".join(lines) + "\n"
-
-    def _read(self, w, t: Type, key: str, slots) -> str:
-        if isinstance(t, Struct):
-            parts = [self._read(w, f.type, f"{key}.{f.name}", slots) for f in t.fields]
-            return f"{w.type_name(t)}({', '.join(parts)})"
-        if isinstance(t, Array) and key not in slots:
-            parts = [self._read(w, t.element, f"{key}[{i}]", slots) for i in range(t.length)]
-            return f"{w.type_name(t)}({', '.join(parts)})"
-        slot = slots[key]
-        return _numeric_read(w, t, slot.offset)
-
-    def _write(self, w, t: Type, key: str, expr: str, slots, lines) -> None:
-        if isinstance(t, Struct):
-            for f in t.fields:
-                fname = w.field_names.get((t.name, f.name), f.name)
-                self._write(w, f.type, f"{key}.{f.name}", f"{expr}.{fname}", slots, lines)
-            return
-        if isinstance(t, Array) and key not in slots:
-            for i in range(t.length):
-                self._write(w, t.element, f"{key}[{i}]", f"{expr}[{i}]", slots, lines)
-            return
-        _numeric_write(w, t, expr, slots[key].offset, lines)
-
-    # --- running -------------------------------------------------------------------------------
+        self.program = _compiled(self.ctx, self.shader.source)
+        # The driver drops the uniform when nothing observable is left (a void function
+        # without outputs).
+        name = self.lanes.lane_count
+        self._lane_count = self.program[name] if name in self.program else None
+        self.pool = buffer_pool(self.ctx)
+        self._host = np.empty(0, dtype=np.uint32)  # staging for leaves that need converting
 
     def __call__(self, inputs: Mapping[str, np.ndarray], uniforms: Mapping[str, Any] | None = None
                  ) -> dict[str, np.ndarray]:
-        n = self._check(inputs)
-        ctx = self.ctx
-        words = np.zeros((n, max(self.in_words, 1)), dtype=np.uint32)
-        for s in self.in_slots:
-            kind = _base_kind(s.type)
-            a = np.asarray(inputs[s.key])
-            if kind is ScalarKind.BOOL:
-                a = (a != 0).astype(np.uint32)
-            else:
-                a = a.astype(_NP[kind])
-            words[:, s.offset:s.offset + s.words] = a.reshape(n, -1).view(np.uint32)
-        bufs = self._bind_uniforms(uniforms or {})
-        inb = ctx.buffer(words.tobytes())
-        outb = ctx.buffer(reserve=n * max(self.out_words, 1) * 4)
-        inb.bind_to_storage_buffer(0)
-        outb.bind_to_storage_buffer(1)
-        if "lane_count" in self.program:
-            self.program["lane_count"] = n
-        self.program.run(group_x=max(1, (n + LOCAL_SIZE - 1) // LOCAL_SIZE))
-        raw = np.frombuffer(outb.read(), dtype=np.uint32).reshape(n, max(self.out_words, 1))
-        for b in bufs + [inb, outb]:
-            b.release()
+        arrays = contract.check_inputs(self.signature, inputs)
+        n = contract.lane_count(arrays, self.signature)
+        lp = self.lanes
+        bind_uniforms(self.ctx, [self.shader], uniforms or {}, pool=self.pool)
+        padded = lp.padded(n)
+        inb = self.pool.get("lane inputs", padded * lp.in_words * 4)
+        outb = self.pool.get("lane outputs", padded * lp.out_words * 4)
+        for s in lp.in_slots:
+            start, count = lp.region(n, s)
+            inb.write(self._words(arrays[s.key], s.kind, count), offset=start * 4)
+        inb.bind_to_storage_buffer(lp.bindings[0])
+        outb.bind_to_storage_buffer(lp.bindings[1])
+        groups = (n + lp.local_size - 1) // lp.local_size
+        gy = (groups + MAX_GROUPS_X - 1) // MAX_GROUPS_X
+        if self._lane_count is not None:
+            self._lane_count.value = n
+        self.program.run(group_x=min(groups, MAX_GROUPS_X) or 1, group_y=max(gy, 1))
+        raw = np.empty(padded * lp.out_words, dtype=np.uint32)
+        if n:
+            outb.read_into(raw, size=raw.nbytes)
         result = {}
-        for s in self.out_slots:
-            kind = _base_kind(s.type)
-            chunk = np.ascontiguousarray(raw[:, s.offset:s.offset + s.words])
-            if kind is ScalarKind.BOOL:
-                vals = chunk != 0
+        for s in lp.out_slots:
+            start, count = lp.region(n, s)
+            region = raw[start:start + count]
+            if s.kind is ScalarKind.BOOL:
+                vals = region != 0
             else:
-                vals = chunk.view(_NP[kind])
-            result[s.key] = vals.reshape((n,) + _shape(s.type))
+                vals = region.view(_NP[s.kind])
+            result[s.key] = vals.reshape((n,) + contract.leaf_shape(s.type))
         return result
 
-    def _check(self, inputs: Mapping[str, np.ndarray]) -> int:
-        """Validate against the shared contract (same keys and errors as the NumPy backend)."""
-        from hlslc.run.contract import check_inputs, lane_count
-
-        arrays = check_inputs(self.signature, inputs)
-        return lane_count(arrays, self.signature)
-
-    def _bind_uniforms(self, uniforms: Mapping[str, Any]) -> list:
-        return bind_uniforms(self.ctx, [self.shader], uniforms)
+    def _words(self, a: np.ndarray, kind: ScalarKind, count: int) -> np.ndarray:
+        """One leaf's lane values as the words of its region: the caller's array itself when
+        it already has the GL dtype and is contiguous, else one converting copy into reused
+        staging memory."""
+        want = np.dtype(_NP[kind])
+        if kind is not ScalarKind.BOOL and a.dtype == want and a.flags.c_contiguous:
+            return a.reshape(-1)
+        nwords = count * (2 if kind is ScalarKind.DOUBLE else 1)
+        if self._host.size < nwords:
+            self._host = np.empty(nwords, dtype=np.uint32)
+        out = self._host[:nwords].view(want)
+        np.copyto(out, a.reshape(-1) != 0 if kind is ScalarKind.BOOL else a.reshape(-1),
+                  casting="unsafe")
+        return out
 
 
 def bind_uniforms(ctx, shaders: list[GlslShader], uniforms: Mapping[str, Any],
-                  poison: int = 0xCD) -> list:
-    """Pack every cbuffer the shaders use from `uniforms` and bind it; returns the buffers."""
+                  poison: int = 0xCD, *, pool: BufferPool | None = None) -> list:
+    """Pack every cbuffer the shaders use from `uniforms` and bind it.  Returns the new
+    buffers for the caller to release, or, with a `pool`, writes into the pool's buffers
+    (one per binding) and returns []."""
     layouts = {}
     for sh in shaders:
         for name, lay in sh.cbuffer_layouts.items():
@@ -277,69 +236,26 @@ def bind_uniforms(ctx, shaders: list[GlslShader], uniforms: Mapping[str, Any],
         per[owner[base]][key] = value
     bufs = []
     for name, (lay, binding) in layouts.items():
-        data = pack_cbuffer(lay, per[name], poison=poison, partial=True)
-        buf = ctx.buffer(data or bytes(16))
-        buf.bind_to_uniform_block(binding)
-        bufs.append(buf)
+        data = pack_cbuffer(lay, per[name], poison=poison, partial=True) or bytes(16)
+        if pool is None:
+            buf = ctx.buffer(data)
+            bufs.append(buf)
+            buf.bind_to_uniform_block(binding)
+        else:
+            buf = pool.get(("cbuffer", binding), len(data))
+            buf.write(data)
+            buf.bind_to_uniform_block(binding, size=len(data))
     return bufs
 
 
-def _numeric_read(w, t: Type, off: int) -> str:
-    """GLSL for a numeric value (or array of them) stored from word `off` of the lane."""
-    if isinstance(t, Array):
-        step = _count(t.element)
-        parts = [_numeric_read(w, t.element, off + i * step) for i in range(t.length)]
-        return f"{w.type_name(t)}({', '.join(parts)})"
-    kind = scalar_of(t).kind
-    n = int(np.prod(_shape(t), dtype=np.int64))
-    comps = [_word_read(kind, off + i * _words_per(kind)) for i in range(n)]
-    g = w.type_name(t)
-    if n == 1:
-        return comps[0] if g in ("float", "int", "uint", "bool", "double") else f"{g}({comps[0]})"
-    # Matrices: the lane holds M row by row, which is the GLSL constructor's order for the
-    # transposed matrix GLSL holds (and the order of a flat matrix's vector).
-    return f"{g}({', '.join(comps)})"
+def load_function(module: ir.Module, name: str, *, dtype: str = "float32",
+                  stable: bool = False, fast=()) -> Evaluator:
+    """An evaluator running `name` over N lanes on the GL driver (the eval contract);
+    `stable` applies the `--stable` rewrites first (`hlslc.passes.stable`), `fast` (names,
+    or "pow,rsqrt") the `--fast` rewrites after them (`hlslc.passes.fast`)."""
+    from hlslc.passes.pipeline import user_rewrites
 
-
-def _word_read(kind: ScalarKind, k: int) -> str:
-    wd = f"in_words[ib + {k}u]"
-    if kind in (ScalarKind.FLOAT, ScalarKind.HALF):
-        return f"uintBitsToFloat({wd})"
-    if kind is ScalarKind.INT:
-        return f"int({wd})"
-    if kind is ScalarKind.UINT:
-        return wd
-    if kind is ScalarKind.BOOL:
-        return f"({wd} != 0u)"
-    return f"packDouble2x32(uvec2({wd}, in_words[ib + {k + 1}u]))"
-
-
-def _numeric_write(w, t: Type, expr: str, off: int, lines: list[str]) -> None:
-    if isinstance(t, Array):
-        step = _count(t.element)
-        for i in range(t.length):
-            _numeric_write(w, t.element, f"{expr}[{i}]", off + i * step, lines)
-        return
-    kind = scalar_of(t).kind
-    comps: list[str] = []
-    if isinstance(t, Matrix) and not is_flat_matrix(t):
-        comps = [f"{expr}[{r}][{c}]" for r in range(t.rows) for c in range(t.cols)]
-    else:
-        n = int(np.prod(_shape(t), dtype=np.int64))
-        comps = [expr] if n == 1 else [f"{expr}.{'xyzw'[i]}" for i in range(n)]
-    for i, c in enumerate(comps):
-        k = off + i * _words_per(kind)
-        if kind in (ScalarKind.FLOAT, ScalarKind.HALF):
-            lines.append(f"    out_words[ob + {k}u] = floatBitsToUint({c});")
-        elif kind is ScalarKind.DOUBLE:
-            lines.append(f"    out_words[ob + {k}u] = unpackDouble2x32({c}).x;")
-            lines.append(f"    out_words[ob + {k + 1}u] = unpackDouble2x32({c}).y;")
-        else:
-            lines.append(f"    out_words[ob + {k}u] = uint({c});")
-
-
-def load_function(module: ir.Module, name: str, *, dtype: str = "float32") -> Evaluator:
-    """An evaluator running `name` over N lanes on the GL driver (the eval contract)."""
+    module = user_rewrites(module, stable=stable, fast=fast)
     return Evaluator(module, name, dtype)
 
 
@@ -390,7 +306,10 @@ def render_glsl(vs: GlslShader, ps: GlslShader, draws, size, clear=(0.0, 0.0, 0.
     ctx.depth_func = "<"
     released = [fbo, color, depth, prog]
     for vertices, indices, uniforms in draws:
-        released += bind_uniforms(ctx, [vs, ps], uniforms)
+        if callable(uniforms):  # the caller binds buffers it keeps (hlslc.scene.frames)
+            uniforms(vs, ps)
+        else:
+            released += bind_uniforms(ctx, [vs, ps], uniforms)
         content = []
         count = None
         for sem, loc, name, gtype in vs.inputs:

@@ -8,9 +8,15 @@ axis 0, uniforms are given as `hlslc.values.normalize_values` accepts them (miss
 zero), and the result is a dict of output leaves.
 
 Invariants: lanes are evaluated in chunks of `chunk` lanes (cache-sized; inputs are converted
-and transposed chunk by chunk, so memory beyond the inputs and outputs is O(chunk)); uniforms
-are converted once per call; no Python loop runs over lanes; floating-point warnings are
-silenced for the evaluation (NaN and inf are values, not errors, in a shader).
+and transposed chunk by chunk, which measured faster than converting each input once per call,
+and memory beyond the inputs and outputs stays O(chunk)); uniforms are converted once per call;
+no Python loop runs over lanes; floating-point warnings are silenced for the evaluation (NaN
+and inf are values, not errors, in a shader).  Every input leaf is checked by the contract,
+but one the function never reads (`passes.dce.unread_leaves`, the analysis the GL runtime uses:
+`pin.PosH` of a pixel shader) is never converted -- a one-lane zero stands in -- and a chunk of
+an input that already has the evaluation dtype with lanes-contiguous rows is passed as a view of
+the caller's array (emitted code never writes into a value).  d3d float32 flushes denormals of
+every input chunk that reaches the function, of the uniforms and of every output chunk.
 """
 
 from __future__ import annotations
@@ -24,13 +30,26 @@ import numpy as np
 from hlslc.back.numpy import emit_numpy
 from hlslc.back.numpy_names import func_name
 from hlslc.ir import nodes as ir
-from hlslc.ir.types import Array, Struct, Type
-from hlslc.ir.walk import statements
+from hlslc.ir.types import Array, Struct, Type, array_base
+from hlslc.passes.dce import unread_leaves
+from hlslc.passes.discard import may_discard
 from hlslc.run import contract
-from hlslc.run.np_rt import Runtime
+from hlslc.run.np_rt import FLOAT_DTYPES, Runtime
 from hlslc.values import normalize_values
 
-DEFAULT_CHUNK = 16384  # measured: 4096 164, 8192 122, 16384 100, 32768 92 ns/lane
+# Bytes of one lanes row per chunk: Python and NumPy call overhead per chunk against cache size.
+# Measured on the reference PS, 2^20 lanes, CPU ns/lane (docs/numpy.md): float32 chunks of
+# 8192, 16384, 32768, 65536 lanes gave 123, 107, 108, 98 (3 dir) and 835, 699, 563, 568 (16
+# lights); float64 chunks of 16384 and 32768 gave 157, 151 (3 dir), 634, 694 (9 lights) and
+# 1137, 1176 (16 lights).  So 128 KiB: 32768 float32 lanes, 16384 float64 ones.
+CHUNK_BYTES = 128 * 1024
+
+
+def default_chunk(dtype: str) -> int:
+    """Lanes per chunk for an evaluation dtype (float16 computes through float32; a dtype that
+    is not one of `FLOAT_DTYPES` gets any chunk, `Runtime` refuses it with its own message)."""
+    size = np.dtype(FLOAT_DTYPES[dtype]).itemsize if dtype in FLOAT_DTYPES else 4
+    return CHUNK_BYTES // max(size, 4)
 
 _SOURCE_CACHE: OrderedDict[tuple[int, str], tuple[ir.Module, str]] = OrderedDict()
 _CODE_CACHE: OrderedDict[str, Any] = OrderedDict()
@@ -64,28 +83,12 @@ def exec_source(src: str, dtype: str = "float32", fp: str = "d3d") -> dict[str, 
     return namespace
 
 
-def _reaches_discard(module: ir.Module, sig: ir.Signature) -> bool:
-    by_sig = {id(f.sig): f for f in module.functions}
-    seen: set[int] = set()
-    todo = [sig]
-    while todo:
-        s = todo.pop()
-        if id(s) in seen or id(s) not in by_sig:
-            continue
-        seen.add(id(s))
-        for st in statements(by_sig[id(s)].body):
-            if isinstance(st, ir.Discard):
-                return True
-            if isinstance(st, ir.Call):
-                todo.append(st.callee)
-    return False
-
-
 class Evaluator:
     """A callable evaluating one HLSL function over N lanes (see the module docstring)."""
 
     def __init__(self, module: ir.Module, fn: ir.Function, *, dtype: str = "float32",
-                 fp: str = "d3d", chunk: int = DEFAULT_CHUNK) -> None:
+                 fp: str = "d3d", chunk: int | None = None) -> None:
+        chunk = default_chunk(dtype) if chunk is None else chunk
         if chunk < 1:
             raise ValueError("chunk must be positive")
         self.signature = fn.sig
@@ -99,11 +102,20 @@ class Evaluator:
         self._fn = ns[func_name(fn.sig.name, fn.sig.overload)]
         self._init_globals = ns["init_globals"]
         self._members = [(v.name, v.type) for v in module.uniforms()]
-        self._member_types = dict(self._members)
-        self._discard = _reaches_discard(module, fn.sig)
+        self._discard = may_discard(module, fn.sig)
+        if self._discard:
+            contract.check_discard_key(fn.sig)
         sig = fn.sig
         self._has_value = sig.return_type.hlsl != "void"
         self._in_params = [p for p in sig.params if p.direction is not ir.ParamDir.OUT]
+        leaves = contract.input_leaves(sig)
+        unread = unread_leaves(fn, [k for k, _ in leaves])
+        # Leaves the function never reads are checked like the others (the contract's errors
+        # do not depend on the shader's body) but never converted: a zero stands in.
+        self._read_leaves = [(k, t) for k, t in leaves if k not in unread]
+        self.unread_inputs = tuple(k for k, _ in leaves if k in unread)
+        self._unread = {k: np.zeros(contract.leaf_shape(t) + (1,), self._dtype_of(t))
+                        for k, t in leaves if k in unread}
         self._out_names = (["return"] if self._has_value else []) + \
             [p.var.name for p in sig.params if p.direction is not ir.ParamDir.IN]
         self._out_types = ([sig.return_type] if self._has_value else []) + \
@@ -116,28 +128,59 @@ class Evaluator:
         return self.rt.F if kind.is_float else np.dtype(
             {"bool": np.bool_, "int": np.int32, "uint": np.uint32}[kind.value])
 
-    def _uniform(self, value, t: Type):
-        """A canonical uniform value -> the runtime's lane-invariant form."""
-        if isinstance(t, Struct):
-            return {f.name: self._uniform(value[f.name], f.type) for f in t.fields}
-        if isinstance(t, Array) and isinstance(value, list):
-            return [self._uniform(v, t.element) for v in value]
-        a = np.asarray(value).astype(self._dtype_of(t))[..., None]
-        return self.rt.ftz(a)
+    def _uniforms(self, uniforms: Mapping[str, Any]) -> dict[str, Any]:
+        """The uniforms in the runtime's lane-invariant form, by member name.  Float members
+        are flushed (d3d at float32) with one denormal test over all of them: a hundred
+        tiny arrays tested one by one cost more than the rest of the conversion."""
+        values = normalize_values(self._members, uniforms, partial=True)
+        floats: list[np.ndarray] = []
+        out = {name: self._uniform(values[name], t, floats) for name, t in self._members}
+        if self.rt.flush and floats:
+            flat = np.concatenate([a.reshape(-1) for a in floats])
+            if self.rt.ftz(flat) is not flat:  # some denormal: flush each member in place
+                for a in floats:
+                    a[...] = self.rt.ftz(a)
+        return out
 
-    def _arg(self, prefix: str, t: Type, arrays: Mapping[str, np.ndarray], s: int, e: int):
+    def _uniform(self, value, t: Type, floats: list[np.ndarray]):
+        """A canonical uniform value -> the runtime's lane-invariant form (a fresh array of
+        the evaluation's dtype, listed in `floats` when it is one of floats)."""
         if isinstance(t, Struct):
-            return {f.name: self._arg(f"{prefix}.{f.name}", f.type, arrays, s, e)
+            return {f.name: self._uniform(value[f.name], f.type, floats) for f in t.fields}
+        if isinstance(t, Array) and isinstance(value, list):
+            return [self._uniform(v, t.element, floats) for v in value]
+        dtype = self._dtype_of(t)
+        a = np.array(value, dtype=dtype)[..., None]
+        if dtype == self.rt.F:
+            floats.append(a)
+        return a
+
+    def _leaf_source(self, t: Type, a: np.ndarray):
+        """How one input leaf reaches the function, decided once per call: (its lanes-last
+        view, the dtype it needs or None when a chunk of the view is already right)."""
+        want = self._dtype_of(t)
+        v = a.transpose(tuple(range(1, a.ndim)) + (0,))
+        # A chunk of the view is a valid argument as it is when it has the evaluation dtype
+        # and each row is contiguous (a scalar leaf, or a caller's (n, N) array transposed):
+        # the emitted code never writes into a value, so it may read the caller's memory.
+        ready = a.dtype == want and (v.shape[-1] < 2 or v.strides[-1] == a.itemsize)
+        return v, None if ready else want
+
+    def _arg(self, prefix: str, t: Type, sources: Mapping[str, Any], s: int, e: int):
+        if isinstance(t, Struct):
+            return {f.name: self._arg(f"{prefix}.{f.name}", f.type, sources, s, e)
                     for f in t.fields}
-        base = t
-        while isinstance(base, Array):
-            base = base.element
-        if isinstance(t, Array) and isinstance(base, Struct):
-            return [self._arg(f"{prefix}[{i}]", t.element, arrays, s, e)
+        if isinstance(t, Array) and isinstance(array_base(t), Struct):
+            return [self._arg(f"{prefix}[{i}]", t.element, sources, s, e)
                     for i in range(t.length)]
-        a = arrays[prefix][s:e]
-        v = np.ascontiguousarray(np.moveaxis(a, 0, -1), dtype=self._dtype_of(t))
-        return self.rt.ftz(v)
+        src = sources.get(prefix)
+        if src is None:  # a leaf the function never reads: a one-lane zero stands in
+            return self._unread[prefix]
+        v, want = src
+        x = v[..., s:e]
+        if want is not None:
+            x = np.ascontiguousarray(x, dtype=want)
+        return self.rt.ftz(x)
 
     def _store(self, prefix: str, t: Type, value, out: dict[str, np.ndarray], s: int,
                e: int) -> None:
@@ -145,10 +188,7 @@ class Evaluator:
             for f in t.fields:
                 self._store(f"{prefix}.{f.name}", f.type, value[f.name], out, s, e)
             return
-        base = t
-        while isinstance(base, Array):
-            base = base.element
-        if isinstance(t, Array) and isinstance(base, Struct):
+        if isinstance(t, Array) and isinstance(array_base(t), Struct):
             for i in range(t.length):
                 self._store(f"{prefix}[{i}]", t.element, value[i], out, s, e)
             return
@@ -161,9 +201,7 @@ class Evaluator:
         sig = self.signature
         arrays = contract.check_inputs(sig, inputs or {})
         n = contract.lane_count(arrays, sig)
-        values = normalize_values(self._members, uniforms or {}, partial=True)
-        g0: dict[str, Any] = {name: self._uniform(values[name], self._member_types[name])
-                              for name, _t in self._members}
+        g0 = self._uniforms(uniforms or {})
         g0["#n"] = 1
         g0["#discard"] = None
         g0["#u"] = self.rt.cache()  # lane-invariant values, computed once per call
@@ -172,13 +210,15 @@ class Evaluator:
         out = {key: np.empty(contract.leaf_shape(t) + (n,), dtype=self._dtype_of(t))
                for key, t in contract.output_leaves(sig)}
         discard = np.zeros(n, dtype=bool) if self._discard else None
+        sources = {k: self._leaf_source(t, arrays[k]) for k, t in self._read_leaves}
         with np.errstate(all="ignore"):
             g0 = self._init_globals(g0)
             for s in range(0, n, self.chunk):
                 e = min(n, s + self.chunk)
                 g = dict(g0)
                 g["#n"] = e - s
-                args = [self._arg(p.var.name, p.var.type, arrays, s, e) for p in self._in_params]
+                args = [self._arg(p.var.name, p.var.type, sources, s, e)
+                        for p in self._in_params]
                 res = self._fn(g, None, *args)
                 if len(self._out_names) == 1 and self._has_value:
                     res = (res,)
@@ -189,13 +229,19 @@ class Evaluator:
                     discard[s:e] = np.broadcast_to(g["#discard"], (e - s,))
         result = {key: np.moveaxis(a, -1, 0) for key, a in out.items()}
         if discard is not None:
-            result["discarded"] = discard
+            result[contract.DISCARDED] = discard
         return result
 
 
 def load_function(module: ir.Module, name: str, *, dtype: str = "float32", fp: str = "d3d",
-                  chunk: int = DEFAULT_CHUNK) -> Evaluator:
-    """The evaluator of function `name` (its first overload) of a compiled module."""
+                  chunk: int | None = None, stable: bool = False,
+                  fast=()) -> Evaluator:
+    """The evaluator of function `name` (its first overload) of a compiled module;
+    `stable` applies the `--stable` rewrites first (`hlslc.passes.stable`), `fast` (names,
+    or "pow,rsqrt") the `--fast` rewrites after them (`hlslc.passes.fast`)."""
+    from hlslc.passes.pipeline import user_rewrites
+
+    module = user_rewrites(module, stable=stable, fast=fast)
     fn = module.function(name)
     if fn is None:
         known = ", ".join(f.sig.name for f in module.functions) or "none"

@@ -35,6 +35,20 @@ FP_MODES = ("d3d", "ieee")
 _FLT_MIN = np.float32(1.1754944e-38)  # the smallest normal float32
 LOOP_LIMIT = 1 << 20  # iterations per loop per call before an evaluation is aborted
 _BITS = {1: np.uint8, 2: np.uint16, 4: np.uint32, 8: np.uint64}
+# Bytes of one (K, L) row below which a loop runs with its iterations as an array axis: the
+# reference PS on a 512 KiB-L2 core gained at 393 KiB (3 lights, float64, 16384 lanes) and
+# lost up to 2.4x from 524 KiB (4-7 lights, float64); docs/numpy.md.
+BATCH_BYTES = 400 * 1024
+
+
+class LoopLimitError(RuntimeError):
+    """Loop number `loop` of emitted function `function` ran LOOP_LIMIT iterations;
+    `hlslc.back.numpy.loop_span` turns the pair back into the loop's HLSL span."""
+
+    def __init__(self, function: str, loop: int) -> None:
+        super().__init__(f"loop did not terminate after {LOOP_LIMIT} iterations")
+        self.function = function
+        self.loop = loop
 
 
 class Runtime:
@@ -107,25 +121,14 @@ class Runtime:
     def to_b(self, x) -> np.ndarray:
         return np.asarray(x) != 0
 
-    def to_i(self, x) -> np.ndarray:
-        x = np.asarray(x)
-        if x.dtype.kind == "f":
-            return self._f2int(x, np.int32)
-        return x.astype(np.int32)
+    @staticmethod
+    def to_i(x) -> np.ndarray:
+        """int/uint/bool -> int (two's complement); float -> int is legalized (`raw_ftoi`)."""
+        return np.asarray(x).astype(np.int32)
 
-    def to_u(self, x) -> np.ndarray:
-        x = np.asarray(x)
-        if x.dtype.kind == "f":
-            return self._f2int(x, np.uint32)
-        return x.astype(np.uint32)
-
-    def _f2int(self, x: np.ndarray, dtype) -> np.ndarray:
-        """D3D ftoi/ftou: truncate toward zero, saturate at the range, NaN -> 0."""
-        info = np.iinfo(dtype)
-        with np.errstate(invalid="ignore"):
-            t = np.trunc(x.astype(np.float64))
-            t = np.where(np.isnan(t), 0.0, np.clip(t, info.min, info.max))
-        return t.astype(dtype)
+    @staticmethod
+    def to_u(x) -> np.ndarray:
+        return np.asarray(x).astype(np.uint32)
 
     # --- masks and control flow ---------------------------------------------------------------
 
@@ -164,8 +167,8 @@ class Runtime:
         return range(LOOP_LIMIT)
 
     @staticmethod
-    def runaway():
-        raise RuntimeError(f"a loop ran more than {LOOP_LIMIT} iterations (an infinite loop?)")
+    def runaway(function: str, loop: int):
+        raise LoopLimitError(function, loop)
 
     @staticmethod
     def ones(g) -> np.ndarray:
@@ -233,6 +236,70 @@ class Runtime:
             if deps:
                 cache[_ALIVE].append(deps)
         return value
+
+    # --- loops run with the iteration as an array axis (`numpy_uniform.batch_plan`) -----------
+    # Inside such a loop's body, and in the `bf_*` copies of the functions it calls, every value
+    # has two lane axes (K, L): K iterations (or 1: the same in every iteration) by L lanes (or
+    # 1: lane-invariant).  Outside values enter through `ax`; reductions leave through `slices`.
+
+    def ax(self, x):
+        """x with lanes (1, L) instead of (L,): an iteration axis before the lane axis."""
+        if x is None:
+            return None
+        if isinstance(x, dict):
+            return {k: self.ax(v) for k, v in x.items()}
+        if isinstance(x, list):
+            return [self.ax(v) for v in x]
+        return np.asarray(x)[..., None, :]
+
+    def batch_ok(self, g, rows: list) -> bool:
+        """Whether a loop's K iterations run as an axis: some iteration, and a (K, L) row of
+        the evaluation dtype within `BATCH_BYTES` (measured: larger arrays fall out of the
+        L2 cache, and the batched body gets slower than the plain loop it replaces)."""
+        return bool(rows) and len(rows) * g["#n"] * self.F.itemsize <= BATCH_BYTES
+
+    @staticmethod
+    def batch_g(g) -> dict:
+        """The `g` of a batched body: the same uniforms and memo, lanes (1, L) for `ones`."""
+        gb = dict(g)
+        gb["#n"] = (1, g["#n"])
+        return gb
+
+    @staticmethod
+    def iter_stack(cache: dict, site: int, rows: list) -> tuple:
+        """Per counter, its values in the iterations `rows` (one tuple per iteration) stacked on
+        the iteration axis, (..., K, 1); memoized by identity, as `key`/`keep` do."""
+        key = (site, *(id(v) for r in rows for v in r))
+        hit = cache.get(key)
+        if hit is None:
+            hit = tuple(np.stack([np.asarray(r[j]) for r in rows], axis=-2)
+                        for j in range(len(rows[0])))
+            if len(cache) < _MEMO_LIMIT:
+                cache[key] = hit
+                cache[_ALIVE].append(rows)
+        return hit
+
+    def at_iter(self, a, idx):
+        """a[i] for each iteration's lane-invariant index i (idx: lanes (K, 1)), stacked on the
+        iteration axis: `a` has lanes (L,), the result (K, L); out of range reads zero."""
+        return self._stack_iter([self.at(a, k) for k in np.asarray(idx).reshape(-1)])
+
+    def _stack_iter(self, vals: list):
+        v0 = vals[0]
+        if isinstance(v0, dict):
+            return {k: self._stack_iter([v[k] for v in vals]) for k in v0}
+        if isinstance(v0, list):
+            return [self._stack_iter([v[j] for v in vals]) for j in range(len(v0))]
+        return np.stack(np.broadcast_arrays(*vals), axis=-2)
+
+    @staticmethod
+    def slices(t, rows: list) -> list:
+        """The iterations' parts of a batched value t, in order, each with lanes (L,) again:
+        a reduction adds them one by one, in the plain loop's order."""
+        t = np.asarray(t)
+        if t.shape[-2] == 1:
+            return [t[..., 0, :]] * len(rows)
+        return [t[..., k, :] for k in range(len(rows))]
 
     # --- reading and writing parts ------------------------------------------------------------
 
@@ -318,34 +385,37 @@ class Runtime:
                 np.shape(v), a[k].shape)).astype(a.dtype), np.asarray(a[k])))
         return self.arr(*rows)
 
-    # --- integer arithmetic -------------------------------------------------------------------
+    # --- primitives (hlslc.ir.intrinsics.PRIMITIVES: the expansions guard their domains) ----
 
     @staticmethod
-    def idiv(a, b):
-        """Integer division truncating toward zero; x / 0 is -1 (all bits set, as D3D's udiv)."""
-        a, b = np.broadcast_arrays(np.asarray(a), np.asarray(b))
-        zero = b == 0
-        bs = np.where(zero, 1, b)
+    def raw_udiv(a, b):
+        with np.errstate(all="ignore"):  # a lane whose divisor is 0 is replaced by the caller
+            return np.floor_divide(a, b)
+
+    @staticmethod
+    def raw_umod(a, b):
         with np.errstate(all="ignore"):
-            q = (a - np.fmod(a, bs)) // bs
-        return np.where(zero, np.array(-1).astype(a.dtype), q).astype(a.dtype)
+            return np.remainder(a, b)
 
     @staticmethod
-    def imod(a, b):
-        """Integer remainder with the sign of the dividend (C); x % 0 is all bits set."""
-        a, b = np.broadcast_arrays(np.asarray(a), np.asarray(b))
-        zero = b == 0
-        r = np.fmod(a, np.where(zero, 1, b))
-        return np.where(zero, np.array(-1).astype(a.dtype), r).astype(a.dtype)
+    def raw_shl(a, b):
+        return np.left_shift(a, np.asarray(b).astype(a.dtype))
 
     @staticmethod
-    def shl(a, b):
-        """a << (b & 31): HLSL uses the low five bits of the shift count."""
-        return np.left_shift(a, np.asarray(b).astype(a.dtype) & 31)
+    def raw_shr(a, b):
+        return np.right_shift(a, np.asarray(b).astype(a.dtype))
 
     @staticmethod
-    def shr(a, b):
-        return np.right_shift(a, np.asarray(b).astype(a.dtype) & 31)
+    def raw_ftoi(x):
+        with np.errstate(invalid="ignore"):
+            return np.asarray(x).astype(np.int32)
+
+    @staticmethod
+    def raw_ftou(x):
+        with np.errstate(invalid="ignore"):  # via int64: a float above 2^31 fits
+            return np.asarray(x).astype(np.int64).astype(np.uint32)
+
+    raw_atan2 = staticmethod(np.arctan2)
 
     # --- flushing -----------------------------------------------------------------------------
 
@@ -356,26 +426,29 @@ class Runtime:
         x = np.asarray(x)
         if x.dtype != np.float32:
             return x
-        tiny = np.abs(x) < _FLT_MIN
+        # min(|x|) first: one reduction answers for most arrays (0.26 against 0.34 ns per
+        # element), and exact zeros -- an all-zero input -- skip the select (0.6 against 1.3).
+        a = np.abs(x)
+        if not a.size or a.min() >= _FLT_MIN:
+            return x
+        tiny = a < _FLT_MIN
+        tiny &= a != 0
         if not tiny.any():
             return x
         return np.where(tiny, x * np.float32(0), x)
 
-    # --- intrinsics (names as in the `numpy` column of hlslc.ir.intrinsics) -------------------
+    # --- intrinsics: the natives `hlslc.back.numpy_expr.NATIVE` declares ----------------------
 
     abs = staticmethod(np.abs)
     acos = staticmethod(np.arccos)
     asin = staticmethod(np.arcsin)
     atan = staticmethod(np.arctan)
-    atan2 = staticmethod(np.arctan2)
     ceil = staticmethod(np.ceil)
     cos = staticmethod(np.cos)
     floor = staticmethod(np.floor)
-    fmod = staticmethod(np.fmod)
     isinf = staticmethod(np.isinf)
     isnan = staticmethod(np.isnan)
     log = staticmethod(np.log)
-    log10 = staticmethod(np.log10)
     log2 = staticmethod(np.log2)
     round = staticmethod(np.rint)  # ties to even, as HLSL round
     sin = staticmethod(np.sin)
@@ -393,25 +466,11 @@ class Runtime:
         x = np.asarray(x) != 0
         return x if x.ndim <= 1 else x.any(axis=tuple(range(x.ndim - 1)))
 
-    def clamp(self, x, lo, hi):
-        return self.min(self.max(x, lo), hi)
-
-    def saturate(self, x):
-        if self.d3d:  # fmax first: NaN becomes 0
-            return np.fmin(np.fmax(x, self._zero), self._one)
-        return np.minimum(np.maximum(x, self._zero), self._one)
-
     @staticmethod
     def cross(a, b):
         return np.stack([a[1] * b[2] - a[2] * b[1],
                          a[2] * b[0] - a[0] * b[2],
                          a[0] * b[1] - a[1] * b[0]])
-
-    def degrees(self, x):
-        return x * self.F.type(180.0 / math.pi)
-
-    def radians(self, x):
-        return x * self.F.type(math.pi / 180.0)
 
     @staticmethod
     def dot(a, b):
@@ -422,17 +481,8 @@ class Runtime:
     def length(self, v):
         return np.sqrt(self.dot(v, v))
 
-    def distance(self, a, b):
-        return self.length(a - b)
-
     def normalize(self, v):
         return v / np.sqrt(self.dot(v, v))
-
-    def rsqrt(self, x):
-        return self._one / np.sqrt(x)
-
-    def rcp(self, x):
-        return self._one / x
 
     def exp(self, x):
         if not self.flush:
@@ -461,36 +511,40 @@ class Runtime:
             return r.astype(np.float16)
         if self.F == np.float32:
             return self.pow32(x, y)
+        x = np.asarray(x)
+        y = np.asarray(y)
+        if y.shape[-1] == 1 and y.size <= 16 and x.size and bool(x.min() >= 0) and \
+                bool(np.all(y > 0)) and bool(np.all(np.isfinite(y))):
+            # A lane-invariant positive exponent and a non-negative base (no NaN): np.power
+            # is the d3d value everywhere (0^y = 0), one pass instead of `_pow_general`'s
+            # masks -- Blinn-Phong's max(n.h, 0) has zeros in every chunk.
+            return np.power(x, y)
         return self._pow_general(x, y)
 
     def pow32(self, x, y):
-        """float32 d3d pow that stays off np.power's slow paths (~200 ns per element for a
-        result below 2^-126 or above 2^126, against ~1 ns otherwise)."""
+        """float32 d3d pow that stays off np.power's slow paths (results below 2^-126, a zero
+        base: up to ~200 ns per element on some libms, against ~10 ns otherwise)."""
         x = np.asarray(x, np.float32)
         y = np.asarray(y, np.float32)
         if y.shape[-1] == 1 and y.size <= 16:
             bounds = self._pow_bounds(y)
             if bounds is not None and x.size and bool(x.min() >= 0) and \
-                    bool(np.all(x.max() < bounds[2])):
+                    bool(np.all(x.max() < bounds[1])):
                 # A lane-invariant positive exponent (Blinn-Phong's m, a spot power) and a
-                # non-negative base: clamp the base to where x^y >= 2^-125 (fast), zero the
-                # lanes below, and redo the thin band [2^-126, 2^-125) exactly in float64.
-                lo_t, lo_c, _hi = bounds
-                r = np.power(np.maximum(x, lo_c), y)
-                above = x >= lo_c
-                r *= above
-                band = x >= lo_t
-                band &= ~above
-                if band.any():  # a few lanes: their scalar slow path costs less than a pass
-                    idx = np.nonzero(band)
-                    v = np.power(np.broadcast_to(x, r.shape)[idx],
-                                 np.broadcast_to(y, r.shape)[idx])
-                    r[idx] = np.where(v < _FLT_MIN, np.float32(0), v)
+                # non-negative base: lanes below `lo` have x^y < 2^-126 and flush to 0, so
+                # the base is clamped to `lo` (never a subnormal result or a zero base) and
+                # those lanes are zeroed.  Three passes; every other lane is np.power's.
+                lo = bounds[0]
+                r = np.maximum(x, lo)
+                np.power(r, y, out=r)
+                r *= x >= lo
                 return r
         return self._pow_exact(None, x, y, None)
 
     def _pow_bounds(self, y: np.ndarray):
-        """(band start, clamp, overflow bound) for positive finite exponents y, cached."""
+        """(lo, overflow bound) for positive finite exponents y, cached: lo is the least
+        float32 x with np.power(x, y) >= 2^-126 (float32 powf is monotonic in x), found from
+        2^(-126 / y) a few ULP either way."""
         key = (y.shape, y.tobytes())
         hit = self._bounds_cache.get(key)
         if hit is None:
@@ -498,13 +552,21 @@ class Runtime:
                 hit = False
             else:
                 y64 = y.astype(np.float64)
-                lo_t = np.exp2(-126.0 / y64).astype(np.float32)
-                lo_t = np.nextafter(lo_t, np.float32(0))  # err low: band lanes are exact
-                lo_c = np.exp2(-125.0 / y64).astype(np.float32)
-                # 0 is a slow input of np.power too: never clamp below the least normal.
-                lo_t, lo_c = np.maximum(lo_t, _FLT_MIN), np.maximum(lo_c, _FLT_MIN)
-                hi = np.exp2(125.0 / y64).astype(np.float32)
-                hit = (lo_t, lo_c, hi)
+                lo = np.maximum(np.exp2(-126.0 / y64).astype(np.float32), _FLT_MIN)
+                with np.errstate(all="ignore"):
+                    for _ in range(64):  # down while the value below still reaches 2^-126
+                        below = np.maximum(np.nextafter(lo, np.float32(0)), _FLT_MIN)
+                        step = (np.power(below, y) >= _FLT_MIN) & (below < lo)
+                        if not step.any():
+                            break
+                        lo = np.where(step, below, lo)
+                    for _ in range(64):  # up while lo itself falls short
+                        short = np.power(lo, y) < _FLT_MIN
+                        if not short.any():
+                            break
+                        lo = np.where(short, np.nextafter(lo, np.float32(np.inf)), lo)
+                    hi = np.exp2(125.0 / y64).astype(np.float32)  # inf for y < 1: no bound
+                hit = (lo.astype(np.float32), hi)
             if len(self._bounds_cache) > 256:
                 self._bounds_cache.clear()
             self._bounds_cache[key] = hit
@@ -528,46 +590,24 @@ class Runtime:
 
     @staticmethod
     def _pow_general(x, y):
-        """d3d pow: np.power for x > 0; 0^y is 0, inf or NaN (y = 0); x < 0 or NaN: NaN."""
+        """d3d pow: np.power for x > 0, except NaN where y * log2(x) is 0 * inf (x = 1 with
+        y = +-inf or NaN, x = inf with y = 0: C's pow gives 1); 0^y is 0, inf or NaN (y = 0);
+        x < 0 or NaN: NaN.  The cases of the intrinsic table's `pow` (docs/semantics.md)."""
         x = np.asarray(x)
+        y = np.asarray(y)
         pos = x > 0
-        if pos.all():
-            return np.power(x, y)
-        r = np.power(np.where(pos, x, 1).astype(x.dtype), y)
+        r = np.power(x if pos.all() else np.where(pos, x, 1).astype(x.dtype), y)
         nan, inf = np.array(np.nan, r.dtype), np.array(np.inf, r.dtype)
+        # (A lane-invariant finite non-zero exponent, the common case, rules both out cheaply.)
+        if not (y.size <= 16 and bool(np.all(np.isfinite(y) & (y != 0)))):
+            zero_times_inf = ((x == 1) & ~np.isfinite(y)) | (np.isinf(x) & (y == 0))
+            if zero_times_inf.any():
+                r = np.where(zero_times_inf, nan, r)
+        if pos.all():
+            return r
         at_zero = np.where(y > 0, 0, np.where(y < 0, inf, nan))
         fill = np.where(x == 0, at_zero, nan)
         return np.where(pos, r, fill).astype(r.dtype)
-
-    def lerp(self, x, y, s):
-        return x + s * (y - x)
-
-    @staticmethod
-    def mad(a, b, c):
-        return a * b + c
-
-    def sign(self, x):
-        x = np.asarray(x)
-        return (x > 0).astype(np.int32) - (x < 0).astype(np.int32)
-
-    def frac(self, x):
-        return x - np.floor(x)
-
-    def smoothstep(self, a, b, x):
-        t = self.saturate((x - a) / (b - a))
-        return t * t * (self.F.type(3) - self.F.type(2) * t)
-
-    def step(self, y, x):
-        return (x >= y).astype(self.F)
-
-    def reflect(self, i, n):
-        return i - self.F.type(2) * self.dot(n, i) * n
-
-    def refract(self, i, n, eta):
-        d = self.dot(n, i)
-        k = self._one - eta * eta * (self._one - d * d)
-        r = eta * i - (eta * d + np.sqrt(np.fmax(k, self._zero))) * n
-        return np.where(k < 0, self._zero, r).astype(r.dtype)
 
     @staticmethod
     def transpose(m):
@@ -588,12 +628,10 @@ class Runtime:
         return total
 
     def mul(self, a, b):
-        """HLSL mul by the ranks of its operands (lanes last): scalar, vector or matrix."""
+        """The matrix products HLSL mul keeps (lanes last): vector * matrix, matrix * vector,
+        matrix * matrix.  (intrinsic_resolve turns the scalar and vector-vector forms into
+        `*` and `dot`.)"""
         ra, rb = np.ndim(a) - 1, np.ndim(b) - 1
-        if ra == 0 or rb == 0:
-            return a * b
-        if ra == 1 and rb == 1:
-            return self.dot(a, b)
         if ra == 1:  # row vector times matrix: sum_r a[r] * M[r, :]
             r = a[0] * b[0]
             for k in range(1, b.shape[0]):

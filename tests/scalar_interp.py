@@ -152,8 +152,34 @@ def _sqrt(x):
     return math.sqrt(x) if x >= 0 else math.nan
 
 
+def _abs(x):
+    return x if x == -(1 << 31) else abs(x)  # abs(INT_MIN) wraps to itself
+
+
+def _mul(a, b):
+    """mul(v, M) treats v as a row, mul(M, v) as a column (rows are Python lists)."""
+    if isinstance(a[0], list) and isinstance(b[0], list):
+        return [[_dot(row, [r[j] for r in b]) for j in range(len(b[0]))] for row in a]
+    if isinstance(b[0], list):
+        return [_dot(a, [row[j] for row in b]) for j in range(len(b[0]))]
+    return [_dot(row, b) for row in a]
+
+
+def _sign(x):
+    return 0 if x != x or x == 0 else (1 if x > 0 else -1)
+
+
 INTRINSICS = {
-    "abs": lambda a: _map(abs, a),
+    "abs": lambda a: _map(_abs, a),
+    "ceil": lambda a: _map(lambda x: float(math.ceil(x)) if math.isfinite(x) else x, a),
+    "frac": lambda a: _map(lambda x: x - math.floor(x) if math.isfinite(x) else math.nan, a),
+    "round": lambda a: _map(lambda x: float(round(x)) if math.isfinite(x) else x, a),  # ties even
+    "sign": lambda a: _map(_sign, a),
+    "step": lambda y, x: _map(lambda p, q: 1.0 if q >= p else 0.0, y, x),
+    "clamp": lambda x, lo, hi: _map(lambda v, a, b: _fmin(_fmax(v, a), b), x, lo, hi),
+    "all": lambda a: all(_components(a)),
+    "any": lambda a: any(_components(a)),
+    "mul": _mul,
     "sqrt": lambda a: _map(_sqrt, a),
     "floor": lambda a: _map(lambda x: float(math.floor(x)) if math.isfinite(x) else x, a),
     "max": lambda a, b: _map(_fmax, a, b),
@@ -206,7 +232,9 @@ class Interpreter:
         if isinstance(s, ir.Block):
             self.block(s, env)
         elif isinstance(s, ir.Declare):
-            env[id(s.var)] = self.expr(s.init, env) if s.init is not None else zero(s.var.type)
+            # A copy: `float4 l = w; l.x = 1;` must not write through to w.
+            env[id(s.var)] = copy.deepcopy(self.expr(s.init, env)) if s.init is not None \
+                else zero(s.var.type)
         elif isinstance(s, ir.Assign):
             self.store(s.target, self.expr(s.value, env), env)
         elif isinstance(s, ir.Call):

@@ -34,10 +34,10 @@ class TypeRef(Node):
 
 
 class Attribute(Node):
-    """`[name(args)]`; args are literal values or identifier strings."""
+    """`[name(args)]`; args are literal values, identifier strings or other expressions."""
 
     name: str
-    args: tuple[int | float | str, ...] = ()
+    args: tuple[int | float | str | Expr, ...] = ()
     span: Span | None = _span()
 
 

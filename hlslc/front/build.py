@@ -50,6 +50,8 @@ def _builtin_type_names() -> frozenset[str]:
 
 BUILTIN_TYPES = _builtin_type_names()
 
+# Object types the parser accepts so that using them can be reported as unsupported; the one
+# list (the checker reads it too).
 RESOURCE_TYPES = frozenset((
     "Texture1D", "Texture1DArray", "Texture2D", "Texture2DArray", "Texture2DMS",
     "Texture2DMSArray", "Texture3D", "TextureCube", "TextureCubeArray",
@@ -103,6 +105,9 @@ class State:
         self.literals: dict[str, str] = {}  # string terminal -> its text (error wording)
 
 
+_NAMES_A_BLOCK = ("CBUFFER", "TBUFFER")  # the next identifier is a name even if it is a type's
+
+
 class TypeNames:
     """Retypes identifiers (see the module docstring) and enforces the bracket limit (the
     postlexer of both paths: Lark's `postlex=` and the table-driven lexer's consumer)."""
@@ -126,8 +131,8 @@ class TypeNames:
                 v = tok.value
                 if prev == "STRUCT":
                     user_types.add(v)  # known from here on: `struct S` ... `S s;`
-                elif prev == "DOT":
-                    pass  # a member or swizzle, never a type
+                elif prev == "DOT" or prev in _NAMES_A_BLOCK:
+                    pass  # a member or swizzle, or `cbuffer ConstantBuffer`: never a type
                 elif v in BUILTIN_TYPES or v in user_types:
                     tok.type = "TYPE_NAME"
                 elif v in RESOURCE_TYPES:
@@ -365,12 +370,14 @@ class Builder:
         for a in args:
             if a is None:
                 continue
-            if a.type == "INT":
-                values.append(self._int_value(a)[0])
-            elif a.type == "FLOAT":
-                values.append(self._float_value(a)[0])
+            if isinstance(a, (ast.IntLit, ast.FloatLit)):
+                values.append(a.value)
+            elif isinstance(a, ast.Name):
+                values.append(a.name)  # a name: the checker resolves constants
+            elif isinstance(a, _Node):
+                values.append(a)  # a constant expression, folded by the checker
             else:
-                values.append(a.value)  # identifier, or a string literal with its quotes
+                values.append(a.value)  # a string literal with its quotes, or a type name
         return self._mk(ast.Attribute, lsqb, rsqb, name.value, tuple(values))
 
     def type(self, children):

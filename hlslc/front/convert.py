@@ -43,9 +43,6 @@ class ErrorType(Type):
 
 ERROR_TYPE = ErrorType()
 
-# Finiteness tests without importing math (a shared library) in every compile.
-_INF = float("inf")
-
 
 def error_expr(span: Span | None) -> ir.Expr:
     return ir.Literal(ERROR_TYPE, 0, span)
@@ -56,13 +53,24 @@ def is_error(x: ir.Expr | Type) -> bool:
 
 
 def convert_value(value: bool | int | float, kind: ScalarKind) -> bool | int | float:
-    """A constant converted the way the GPU converts it (float -> int truncates toward zero)."""
+    """A constant converted the way D3D converts it.
+
+    float -> int truncates toward zero and saturates (D3D11 functional spec, ftoi/ftou: NaN
+    -> 0, out of range -> INT_MIN/INT_MAX, negative -> 0 for uint); int <-> uint keeps the
+    32 bits."""
     if kind is ScalarKind.BOOL:
         return bool(value)
     if kind.is_float:
         return float(value)
     if isinstance(value, float):
-        value = int(value) if -_INF < value < _INF else 0  # inf and NaN become 0
+        if value != value:
+            return 0
+        lo, hi = (0, 0xFFFFFFFF) if kind is ScalarKind.UINT else (-(1 << 31), (1 << 31) - 1)
+        if value <= lo:
+            return lo
+        if value >= hi:
+            return hi
+        return int(value)
     value = int(value)
     if kind is ScalarKind.UINT:
         return value & 0xFFFFFFFF

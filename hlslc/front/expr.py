@@ -51,7 +51,6 @@ from hlslc.ir.types import (
     is_numeric,
     scalar,
     scalar_of,
-    shape_of,
     vector,
     with_scalar,
 )
@@ -299,7 +298,26 @@ class ExprLowering:
         a = coerce(lhs, t, self.diags, lhs.span or span)
         b = coerce(rhs, t, self.diags, rhs.span or span)
         result = with_scalar(t, ScalarKind.BOOL) if op in _COMPARE else t
+        if op in ("/", "%") and not kind.is_float and self._zero_divisor(a, b, op, where):
+            return error_expr(span)
         return ir.Binary(op, a, b, result, span)
+
+    def _zero_divisor(self, a: ir.Expr, b: ir.Expr, op: str, where: Span | None) -> bool:
+        """Integer `/` or `%` by a constant zero: an error when the dividend is constant too
+        (as FXC's X4010 and clang's constant evaluator in dxc), else a warning (D3D defines
+        the run-time result, but nobody means it)."""
+        parts = b.args if isinstance(b, ir.Construct) else (b.value,) if isinstance(
+            b, ir.Splat) else (b,)
+        if not any(self.const_value(p) == 0 for p in parts if isinstance(p.type, Scalar)):
+            return False
+        what = "division" if op == "/" else "remainder"
+        lhs = a.value if isinstance(a, ir.Splat) else a
+        if isinstance(lhs.type, Scalar) and self.const_value(lhs) is not None:
+            self.diags.error(f"{what} by zero in a constant expression", where)
+            return True
+        self.diags.warning(f"{what} by zero: D3D defines the result, but it is rarely meant",
+                           where)
+        return False
 
     def _x_Conditional(self, node: ast.Conditional) -> ir.Expr:
         cond = self.expr(node.cond)
@@ -307,25 +325,25 @@ class ExprLowering:
         b = self.expr(node.false)
         if is_error(cond) or is_error(a) or is_error(b):
             return error_expr(node.span)
-        if is_numeric(a.type) and is_numeric(b.type):
-            shape = common_shape([a.type, b.type])
-            if isinstance(shape, str):
-                self.diags.error(f"incompatible operand types in '?:': {shape}", node.span)
-                return error_expr(node.span)
-            kind = common_kind([a.type, b.type], [self.is_literal(a), self.is_literal(b)])
-            t = shaped(kind, shape)
-            a = coerce(a, t, self.diags, a.span)
-            b = coerce(b, t, self.diags, b.span)
-        elif a.type != b.type:
-            self.diags.error(f"incompatible operand types in '?:' ('{a.type}' and '{b.type}')",
-                             node.span)
+        if not (is_numeric(a.type) and is_numeric(b.type)):
+            what = a.type if not is_numeric(a.type) else b.type
+            self.diags.error("conditional operator only supports results with numeric scalar, "
+                             f"vector, or matrix types, not '{what}'", node.span)
             return error_expr(node.span)
-        t = a.type
-        if isinstance(cond.type, (Vector, Matrix)) and component_count(cond.type) > 1 \
-                and is_numeric(t) and shape_of(t) != ():
-            cond = coerce(cond, with_scalar(t, ScalarKind.BOOL), self.diags, node.cond.span)
-        else:
-            cond = coerce(cond, BOOL, self.diags, node.cond.span)
+        # A vector or matrix condition selects per component, so it takes part in the result
+        # shape: `(a > b) ? 1.0 : -1.0` with float3 a, b is a float3.
+        per_component = is_numeric(cond.type) and component_count(cond.type) > 1
+        operands = [cond.type, a.type, b.type] if per_component else [a.type, b.type]
+        shape = common_shape(operands)
+        if isinstance(shape, str):
+            self.diags.error(f"incompatible operand types in '?:': {shape}", node.span)
+            return error_expr(node.span)
+        kind = common_kind([a.type, b.type], [self.is_literal(a), self.is_literal(b)])
+        t = shaped(kind, shape)
+        a = coerce(a, t, self.diags, a.span)
+        b = coerce(b, t, self.diags, b.span)
+        cond_type = with_scalar(t, ScalarKind.BOOL) if per_component else BOOL
+        cond = coerce(cond, cond_type, self.diags, node.cond.span)
         if is_error(cond):
             return cond
         return ir.Select(cond, a, b, t, node.span)
@@ -378,17 +396,64 @@ class ExprLowering:
         return self._assign(node)
 
     def _assign(self, node: ast.Assign) -> ir.Expr:
+        if isinstance(node.target, ast.Member):
+            elems = _parse_matrix_swizzle(node.target.name)
+            if elems is not None and len(elems) > 1:
+                return self._matrix_swizzle_assign(node, node.target, elems)
         target = self._target(node.target)
-        value = self.expr(node.value)
-        if is_error(target) or is_error(value):
-            return error_expr(node.span)
-        if node.op != "=":
-            value = self.binary_op(node.op[:-1], target, value, node.span)
-        value = coerce(value, target.type, self.diags, node.value.span)
+        if is_error(target):
+            self.expr(node.value)  # still checked: one diagnostic per mistake, not fewer
+            return target
+        return self._assign_to(node, target)
+
+    def _assign_to(self, node: ast.Assign, target: ir.Expr) -> ir.Expr:
+        value = self._assign_value(node, target)
         if is_error(value):
             return value
         self.emit(ir.Assign(target, value, node.span))
         return target
+
+    def _assign_value(self, node: ast.Assign, target: ir.Expr) -> ir.Expr:
+        """The value `node` stores into `target`, converted to its type (`a op= b` reads it)."""
+        value = self.expr(node.value)
+        if is_error(value):
+            return value
+        if node.op != "=":
+            value = self.binary_op(node.op[:-1], target, value, node.span)
+        return coerce(value, target.type, self.diags, node.value.span)
+
+    def _matrix_swizzle_assign(self, node: ast.Assign, member: ast.Member,
+                               elems: list[tuple[int, int]]) -> ir.Expr:
+        """`m._m12_m21 = v`: the value goes through a temporary, then one store per element
+        (the IR has no multi-element matrix l-value; the base is pure once lowered)."""
+        base = self.expr(member.base)
+        if is_error(base) or not isinstance(base.type, Matrix):
+            target = self._target(member)  # not a matrix: the ordinary path says why
+            return target if is_error(target) else self._assign_to(node, target)
+        where = tail_span(member.span, member.name)
+        if len(set(elems)) != len(elems):
+            self.diags.error(f"cannot assign to swizzle '{member.name}': it repeats a "
+                             "component", where)
+            return error_expr(node.span)
+        why = self.lvalue_error(base)
+        if why is not None:
+            self.diags.error(why, member.span)
+            return error_expr(node.span)
+        current = self._matrix_swizzle(base, member.name, member.span)
+        if is_error(current):
+            return current
+        value = self._assign_value(node, current)
+        if is_error(value):
+            return value
+        tmp = self.temp("_swz", current.type, node.span)
+        self.emit(ir.Declare(tmp, value, node.span))
+        t = base.type
+        for i, (r, c) in enumerate(elems):
+            row = ir.Index(base, ir.Literal(INT, r, node.span), t.row_type, node.span)
+            dst = ir.Swizzle(row, (c,), t.scalar, node.span)
+            src = ir.Swizzle(ir.Load(tmp, node.span), (i,), t.scalar, node.span)
+            self.emit(ir.Assign(dst, src, node.span))
+        return ir.Load(tmp, node.span)
 
     def _x_Postfix(self, node: ast.Postfix) -> ir.Expr:
         return self._incdec(node.operand, node.op, True, node.span, want_value=True)
@@ -592,8 +657,12 @@ class ExprLowering:
             self.diags.error(f"no matching function for call to '{name}' with arguments "
                              f"({arg_text})", span, notes=notes)
             return None
-        best = [v for v in viable
-                if not any(_better(o[1], v[1]) for o in viable if o is not v)]
+        # DXC ranks user-function candidates by the sum of their arguments' conversion scores
+        # (not C++'s per-argument dominance, which clang's HLSL adopts): F(float3, float3,
+        # float) beats F(float, float, float) for (float3, float, float), one splat against
+        # one truncation.  LLVM wg-hlsl, "Overload Resolution" (DXC's approach).
+        low = min(sum(costs) for _info, costs in viable)
+        best = [v for v in viable if sum(v[1]) == low]
         if len(best) != 1:
             self.diags.error(f"call to '{name}' is ambiguous", span)
             return None
@@ -711,8 +780,3 @@ def _describe(sig: ir.Signature) -> str:
     ps = ", ".join(f"{p.direction.value} {p.var.type} {p.var.name}" for p in sig.params)
     return f"{sig.return_type} {sig.name}({ps})"
 
-
-def _better(a: list[int], b: list[int]) -> bool:
-    """Costs `a` dominate `b`: no argument worse, at least one better."""
-    return all(x <= y for x, y in zip(a, b, strict=True)) and any(
-        x < y for x, y in zip(a, b, strict=True))

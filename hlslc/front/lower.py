@@ -10,8 +10,9 @@ establishes (see `hlslc.ir.nodes` for the full list of IR invariants):
   of matrices) has `major` 'row' or 'column';
 * non-static globals outside a cbuffer are uniforms of the implicit `$Globals` cbuffer;
 * a `for` loop's init statements precede its `Loop` in an enclosing `Block`;
-* `Module.functions` holds defined functions callees first, restricted to those reachable
-  from the entry point when one is given (all functions are checked either way);
+* `Module.functions` holds the defined functions in declaration order (all are checked);
+  `hlslc.compiler` then orders them callees first, keeping those the entry point reaches
+  (a call-graph pass: the front end imports no pass);
 * recursion, calls of functions never defined, a missing entry point and entry parameters
   without semantics are errors.
 
@@ -27,6 +28,7 @@ import sys
 
 from hlslc.diagnostics import Diagnostics, Label
 from hlslc.front import ast
+from hlslc.front.build import RESOURCE_TYPES
 from hlslc.front.convert import ERROR_TYPE, coerce, const_value, error_expr, is_error
 from hlslc.front.expr import RESOURCE_ERROR, ExprLowering, word_span
 from hlslc.front.init_list import flatten_items, redistribute
@@ -50,18 +52,7 @@ from hlslc.ir.types import (
     vector,
 )
 from hlslc.ir.walk import nodes, statements
-from hlslc.passes.reachable import callees_first
 from hlslc.source import Span
-
-# Object types the parser accepts so that using them can be reported as unsupported.
-RESOURCE_TYPES = frozenset((
-    "Texture1D", "Texture1DArray", "Texture2D", "Texture2DArray", "Texture2DMS",
-    "Texture2DMSArray", "Texture3D", "TextureCube", "TextureCubeArray", "SamplerState",
-    "SamplerComparisonState", "sampler", "sampler2D", "sampler3D", "samplerCUBE", "Buffer",
-    "RWBuffer", "StructuredBuffer", "RWStructuredBuffer", "ByteAddressBuffer",
-    "RWByteAddressBuffer", "RWTexture1D", "RWTexture2D", "RWTexture3D", "ConstantBuffer",
-    "AppendStructuredBuffer", "ConsumeStructuredBuffer", "texture",
-))
 
 _COMPONENTS = "xyzw"
 
@@ -129,7 +120,6 @@ class _Lowerer(ExprLowering):
         self.check_call_graph()
         entry_sig = self.check_entry()
         functions = [ir.Function(f.sig, f.body) for f in self.functions if f.body is not None]
-        ordered = callees_first(functions, (entry_sig,) if entry_sig is not None else None)
         cbuffers = list(self.cbuffers)
         if self.implicit_uniforms:
             cbuffers.insert(0, ir.CBuffer("$Globals", None, tuple(self.implicit_uniforms)))
@@ -137,7 +127,7 @@ class _Lowerer(ExprLowering):
             structs=tuple(self.structs),
             cbuffers=tuple(cbuffers),
             globals=tuple(self.statics),
-            functions=tuple(ordered),
+            functions=tuple(functions),
             entry=entry_sig,
             stage=self.stage if entry_sig is not None else None,
             default_major=self.default_major,
@@ -486,7 +476,7 @@ class _Lowerer(ExprLowering):
             if decl.body is None:
                 return  # a repeated prototype
         else:
-            attrs = tuple(ir.Attribute(a.name, tuple(a.args)) for a in decl.attributes)
+            attrs = self._attrs(decl)
             sig = ir.Signature(decl.name, tuple(params), ret, decl.semantic, attrs,
                                overload=len(sym.overloads), span=decl.span)
             info = FuncInfo(sig, decl, tuple(defaults))
@@ -596,7 +586,27 @@ class _Lowerer(ExprLowering):
             out.append(ir.Declare(var, init, d.span))
 
     def _attrs(self, s) -> tuple[ir.Attribute, ...]:
-        return tuple(ir.Attribute(a.name, tuple(a.args)) for a in getattr(s, "attributes", ()))
+        return tuple(ir.Attribute(a.name, tuple(self._attr_arg(x, a) for x in a.args))
+                     for a in getattr(s, "attributes", ()))
+
+    def _attr_arg(self, x, attr: ast.Attribute):
+        """An attribute argument as a value: a constant expression (`TILE * TILE`, a `static
+        const`) folds; any other name stays a string (`[domain(tri)]`-style keywords)."""
+        if isinstance(x, str):
+            if not isinstance(self.scope.lookup(x), VarSym):
+                return x
+            x = ast.Name(x, attr.span)
+        elif not isinstance(x, ast.Expr):
+            return x
+        saved = self._pre
+        self._pre = []  # a constant expression has no statements to hoist
+        value = self.const_value(self.expr(x))
+        self._pre = saved
+        if value is None or isinstance(value, bool):
+            self.diags.error(f"argument of attribute '{attr.name}' must be a constant "
+                             "number", x.span or attr.span)
+            return 0
+        return value
 
     def _s_If(self, s: ast.If, out) -> None:
         cond = self.condition(s.cond)
@@ -790,11 +800,17 @@ def _ends_in_return(stmts: list[ir.Stmt] | tuple[ir.Stmt, ...]) -> bool:
         if isinstance(s, ir.Loop):
             # An endless loop without a break ends the function only through its returns.
             endless = s.cond is None or (isinstance(s.cond, ir.Literal) and s.cond.value is True)
-            return endless and not _has_break(s.body)
+            if endless:
+                return not _has_break(s.body)
+            # A do/while runs its body once: a body that returns (with no break or continue
+            # to reach the test) ends the function, whatever the condition.
+            return not s.test_first and _ends_in_return(s.body.stmts) \
+                and not _has_break(s.body, ir.Continue)
         return False
     return False
 
 
-def _has_break(block: ir.Block) -> bool:
+def _has_break(block: ir.Block, also: type | None = None) -> bool:
     # Breaks inside nested loops leave only those loops.
-    return any(isinstance(s, ir.Break) for s in statements(block, into_loops=False))
+    kinds = (ir.Break,) if also is None else (ir.Break, also)
+    return any(isinstance(s, kinds) for s in statements(block, into_loops=False))

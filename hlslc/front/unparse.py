@@ -166,6 +166,8 @@ def _attrs(attrs) -> str:
 def _attr_arg(x) -> str:
     if isinstance(x, float):
         return _float_text(x)
+    if isinstance(x, ast.Expr):
+        return expr(x)
     return str(x)
 
 

@@ -18,7 +18,7 @@ from __future__ import annotations
 import sys
 
 from hlslc.ir import nodes as ir
-from hlslc.ir.types import Array, Scalar, ScalarKind, Struct, Type
+from hlslc.ir.types import Array, Scalar, ScalarKind, Struct, Type, array_base, array_dims
 
 _COMPONENTS = "xyzw"
 _INDENT = "  "
@@ -52,11 +52,7 @@ def literal_text(lit: ir.Literal) -> str:
 
 def declarator(t: Type, name: str) -> str:
     """`float3 x`, `Light gLights[16]`, `float w[2][3]`."""
-    dims = []
-    while isinstance(t, Array):
-        dims.append(f"[{t.length}]")
-        t = t.element
-    return f"{t.hlsl} {name}{''.join(dims)}"
+    return f"{array_base(t).hlsl} {name}" + "".join(f"[{n}]" for n in array_dims(t))
 
 
 def _major(var_major: str | None) -> str:
@@ -258,7 +254,11 @@ class _Printer:
             comps = "".join(_COMPONENTS[c] for c in e.components)
             return f"{self.expr(e.base)}.{comps}"
         if isinstance(e, ir.Unary):
-            return f"{e.op}{self.expr(e.operand)}"
+            operand = self.expr(e.operand)
+            if e.op == "-" and operand.startswith("-"):
+                # `--x` would read as a decrement (and `- -x` is easy to misread).
+                operand = f"({operand})"
+            return f"{e.op}{operand}"
         if isinstance(e, ir.Binary):
             return f"({self.expr(e.lhs)} {e.op} {self.expr(e.rhs)})"
         if isinstance(e, ir.Select):

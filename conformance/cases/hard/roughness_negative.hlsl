@@ -1,0 +1,33 @@
+// description = """
+// negative roughness (Shininess 1.5, m = 384, outside the model's [0, 1]): a sharper lobe, still finite; n.h rounded to 1 + 2^-23 would give pow(1.0000001, 384): --stable clamps the cosine"""
+// source = "../../../reference/LightingUtil.hlsl"
+// function = "BlinnPhong"
+// tags = ["hard", "blinn_phong"]
+// dtypes = ["float32", "float64"]
+// stable = true
+// [inputs."lightStrength"]
+// values = [[1.0, 1.0, 1.0], [1.0, 1.0, 1.0], [1.0, 1.0, 1.0]]
+// [inputs."lightVec"]
+// values = [[0.0, 0.0, 1.0], [0.0, 0.0, 1.0], [0.0, 0.6, 0.8]]
+// [inputs."normal"]
+// values = [[0.0, 0.0, 1.0], [0.0, 0.0, 1.0], [0.0, 0.0, 1.0]]
+// [inputs."toEye"]
+// values = [[0.0, 0.0, 1.0], [0.0, 0.6, 0.8], [0.0, 0.6, 0.8]]
+// [inputs."mat.DiffuseAlbedo"]
+// values = [[0.5, 0.5, 0.5, 1.0], [0.5, 0.5, 0.5, 1.0], [0.5, 0.5, 0.5, 1.0]]
+// [inputs."mat.FresnelR0"]
+// values = [[0.04, 0.04, 0.04], [0.04, 0.04, 0.04], [0.04, 0.04, 0.04]]
+// [inputs."mat.Shininess"]
+// values = [1.5, 1.5, 1.25]
+// [expect]
+// oracle = "hard_oracles.py:blinn_phong"
+// args = ["lightStrength", "lightVec", "normal", "toEye", "mat"]
+// [[compare]]
+// rule = "rel 2e-4 or abs 2e-6"
+// source = "derived from GLSL 4.30 s4.7.1 as reference/blinn_phong.hlsl: n.h carries <= 8 ULP, pow(x, m <= 256) multiplies it by m: 256 * 8 * 2^-24 = 1.2e-4, margin to 2e-4; abs 2e-6 near 0"
+// [[compare]]
+// executor = "numpy-float64"
+// rule = "rel 1e-12 or abs 1e-13"
+// source = "float64 evaluation of the same formulas: a few dozen roundings of 2^-53 amplified by pow(x, m <= 256) (reference/blinn_phong.hlsl measured 3e-14)"
+// [not_run]
+// glslang = "--stable is an IR pass of hlslc; the witness compiles the HLSL with glslang's own front end (its unguarded outcome is in docs/stability.md)"

@@ -1,0 +1,13 @@
+// description = """
+// NormalTransform.hlsl (normals by the inverse transpose of the world matrix) rendered on GL
+// against the NumPy PS on the same G-buffer."""
+// kind = "image"
+// source = "../../../reference/NormalTransform.hlsl"
+// vs = "VS"
+// ps = "PS"
+// scene = "reference"
+// size = [64, 48]
+// tags = ["image", "reference"]
+// [[compare]]
+// rule = "abs 0.002"
+// source = "measured: docs/glsl.md reports a worst 232 ULP (~1.4e-5 of a value near 1) on llvmpipe for the reference scene; 0.002 (half of 1/255) keeps a wide margin and still flags a visible error"

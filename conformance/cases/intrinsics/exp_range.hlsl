@@ -1,0 +1,20 @@
+// description = "exp over [-80, 80]."
+// function = "F"
+// tags = ["intrinsic", "exp"]
+// dtypes = ["float32", "float64"]
+// [inputs.x]
+// gen = "uniform"
+// range = [-80.0, 80.0]
+// [expect]
+// oracle = "numpy:exp"
+// [[compare]]
+// rule = "ulp 163"
+// source = "GLSL 4.30 s4.7.1: exp (3 + 2|x|) ULP, |x| <= 80"
+// [[compare]]
+// executor = "numpy-float64"
+// rule = "rel 1e-12 or abs 1e-14"
+// source = "measured: in float64 the NumPy backend differs from the float64 oracle only by the order of its roundings (2^-53 each) and libm's last bit; a float32 bound would be meaningless here"
+float F(float x)
+{
+    return exp(x);
+}

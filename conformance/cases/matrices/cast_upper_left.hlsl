@@ -1,0 +1,23 @@
+// description = """
+// (float3x3)M keeps the upper-left 3x3 block of a float4x4 (HLSL truncation cast)."""
+// function = "F"
+// tags = ["matrix", "cast"]
+// dtypes = ["float32", "float64"]
+// lanes = 64
+// [inputs.m]
+// gen = "uniform"
+// range = [-2.0, 2.0]
+// [expect]
+// oracle = "matrix_oracles.py:upper_left_3x3"
+// args = ["m"]
+// [[compare]]
+// rule = "abs 2e-6"
+// source = "derived: each component is a dot product of <= 4 float32 products of values in [-2, 2] (GLSL 4.30 s4.7.1: + and * correctly rounded): <= 8 roundings of values <= 16, 8 * 16 * 2^-24 < 8e-6; measured 1e-6 on llvmpipe, abs 2e-6 keeps a margin below the bound"
+// [[compare]]
+// executor = "numpy-float64"
+// rule = "abs 1e-13"
+// source = "float64 evaluation of the same products"
+float3x3 F(float4x4 m)
+{
+    return (float3x3)m;
+}

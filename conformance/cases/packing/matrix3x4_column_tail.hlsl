@@ -1,0 +1,12 @@
+// description = """
+// float3x4 column_major: four columns of float3 at 0, 16, 32, 48, ending at 60: the float
+// after it packs at 60."""
+// kind = "cbuffer"
+// tags = ["packing", "matrix3x4"]
+// [xfail]
+// glslang = "glslang's HLSL front end (--hlsl-offsets) places 't' at byte 64: it rounds the end of the matrix before it up to a register, as std140 does; FXC/DXC place it at 60, in that matrix's unused tail (https://learn.microsoft.com/windows/win32/direct3dhlsl/dx-graphics-hlsl-packing-rules); the witness reads the bytes at 64"
+cbuffer Trap : register(b0)
+{
+    float3x4 m;
+    float    t;
+};

@@ -70,7 +70,7 @@ _VEC_CMP = {"<": "lessThan", "<=": "lessThanEqual", ">": "greaterThan",
 # spelling is written infix, "()" is the result type's constructor, "*" is `mul` (below).
 NATIVE: dict[str, str] = {
     "abs.f": "abs", "abs.i": "abs", "acos": "acos", "all.b": "all", "any.b": "any",
-    "asin": "asin", "atan": "atan", "ceil": "ceil", "cos": "cos", "cross": "cross",
+    "asin": "asin", "ceil": "ceil", "cos": "cos", "cross": "cross",
     "degrees": "degrees", "determinant": "determinant", "distance": "distance",
     "dot.f": "dot", "exp": "exp", "exp2": "exp2", "floor": "floor", "frac": "fract",
     "isinf": "isinf", "isnan": "isnan", "length": "length", "log": "log", "log2": "log2",
@@ -79,7 +79,7 @@ NATIVE: dict[str, str] = {
     "rsqrt": "inversesqrt", "sin": "sin", "sqrt": "sqrt", "tan": "tan",
     "transpose": "transpose", "trunc": "trunc",
     "raw_udiv": "/", "raw_umod": "%", "raw_shl": "<<", "raw_shr": ">>", "raw_ftoi": "()",
-    "raw_ftou": "()", "raw_atan2": "atan",
+    "raw_ftou": "()", "raw_atan": "atan", "raw_atan2": "atan",
 }
 _INFIX = ("/", "%", "<<", ">>")
 

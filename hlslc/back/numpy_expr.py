@@ -50,7 +50,7 @@ NATIVE: dict[str, str] = {name: name for name in (
     "abs", "acos", "all", "any", "asin", "atan", "ceil", "cos", "cross", "determinant", "dot",
     "exp", "exp2", "floor", "isinf", "isnan", "length", "log", "log2", "max", "min", "mul",
     "normalize", "pow", "round", "sin", "sqrt", "tan", "transpose", "trunc",
-    "raw_udiv", "raw_umod", "raw_shl", "raw_shr", "raw_ftoi", "raw_ftou", "raw_atan2",
+    "raw_udiv", "raw_umod", "raw_shl", "raw_shr", "raw_ftoi", "raw_ftou", "raw_atan", "raw_atan2",
     "bool_matrices")}
 
 _ELEMENTWISE = frozenset(

@@ -166,12 +166,18 @@ def _pow(b, args, t):
     return b.sel(b.bin(">", x, zero), b.call("exp2", b.bin("*", y, b.call("log2", x))), general)
 
 
+def _atan(b, args, t):  # NaN in, NaN out (D3D propagates NaN; llvmpipe's atan(NaN) is 0)
+    x = b.let(args[0], "x")
+    return b.sel(b.call("isnan", x), x, b.call("raw_atan", x))
+
+
 def _atan2(b, args, t):  # C99 atan2, except atan2(+-0, +-0) = y (C gives +-pi for x = -0)
     y, x = args
     y, x = b.let(y, "y"), b.let(x, "x")
     zero = b.lit(x, 0)
     both = b.bin("&&", b.bin("==", x, zero), b.bin("==", y, zero))
-    return b.sel(both, y, b.call("raw_atan2", y, x))
+    nan = b.bin("||", b.call("isnan", y), b.call("isnan", x))
+    return b.sel(nan, b.bin("+", y, x), b.sel(both, y, b.call("raw_atan2", y, x)))
 
 
 def _unit(fn):
@@ -247,8 +253,9 @@ _ROWS = [
     _row("all", "A", "bool", "true when every component is non-zero", _all_any("all")),
     _row("any", "A", "bool", "true when some component is non-zero", _all_any("any")),
     _row("asin", "Tf", "T", "arc sine; NaN outside [-1, 1]"),
-    _row("atan", "Tf", "T", "arc tangent, in [-pi/2, pi/2]"),
-    _row("atan2", "Tf Tf", "T", "atan2(y, x): angle of (x, y), in [-pi, pi]; y at (0, 0)",
+    _row("atan", "Tf", "T", "arc tangent, in [-pi/2, pi/2]; NaN for NaN", _atan),
+    _row("atan2", "Tf Tf", "T", "atan2(y, x): angle of (x, y), in [-pi, pi]; y at (0, 0); "
+         "NaN if either is NaN",
          _atan2),
     _row("ceil", "Tf", "T", "round toward +inf"),
     _row("clamp", "T T T", "T", "min(max(x, lo), hi) with D3D min/max NaN rules", _clamp),
@@ -403,7 +410,8 @@ PRIMITIVES: dict[str, IntrinsicDef] = {d.name: d for d in [
     _row("raw_shr", "T T", "T", "x >> n for 0 <= n < 32 (arithmetic for int)"),
     _row("raw_ftoi", "T", "I", "truncation to int for values in range, else any value"),
     _row("raw_ftou", "T", "I", "truncation to uint for values in range, else any value"),
-    _row("raw_atan2", "T T", "T", "C99 atan2 except any value at (+-0, +-0)"),
+    _row("raw_atan", "T", "T", "arc tangent of a non-NaN value"),
+    _row("raw_atan2", "T T", "T", "C99 atan2 of non-NaN values, except any value at (+-0, +-0)"),
 ]}
 
 

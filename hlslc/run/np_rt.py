@@ -415,6 +415,7 @@ class Runtime:
         with np.errstate(invalid="ignore"):  # via int64: a float above 2^31 fits
             return np.asarray(x).astype(np.int64).astype(np.uint32)
 
+    raw_atan = staticmethod(np.arctan)
     raw_atan2 = staticmethod(np.arctan2)
 
     # --- flushing -----------------------------------------------------------------------------

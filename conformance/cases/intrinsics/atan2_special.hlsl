@@ -16,7 +16,6 @@
 // rule = "abs 7.63e-6"
 // source = "measured: as atan2_range"
 // [xfail]
-// gl = "bug: the GL backend emits GLSL atan(y, x), which llvmpipe returns 0 for a NaN operand; s4.7.1 of GLSL 4.30 does not require a NaN result from a built-in given a NaN (https://registry.khronos.org/OpenGL/specs/gl/GLSLangSpec.4.30.pdf); D3D10+ propagates NaN"
 // glslang = "glslang/llvmpipe: atan(+-0, +-0) = 3pi/4 (GLSL 4.30 s8.1: undefined when x and y are both 0) and atan(y, NaN) = 0; s4.7.1 of GLSL 4.30 does not require a NaN result from a built-in given a NaN (https://registry.khronos.org/OpenGL/specs/gl/GLSLangSpec.4.30.pdf); D3D10+ propagates NaN"
 float F(float y, float x)
 {

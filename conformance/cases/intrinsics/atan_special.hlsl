@@ -11,7 +11,6 @@
 // rule = "abs 7.63e-6"
 // source = "measured: docs/glsl.md asserts 2^-17 (worst 2.2e-6); GLSL 4.30 gives no bound"
 // [xfail]
-// gl = "bug: the GL backend emits GLSL atan(), which llvmpipe returns 0 for NaN; s4.7.1 of GLSL 4.30 does not require a NaN result from a built-in given a NaN (https://registry.khronos.org/OpenGL/specs/gl/GLSLangSpec.4.30.pdf); D3D10+ propagates NaN"
 // glslang = "llvmpipe atan(NaN) = 0; s4.7.1 of GLSL 4.30 does not require a NaN result from a built-in given a NaN (https://registry.khronos.org/OpenGL/specs/gl/GLSLangSpec.4.30.pdf); D3D10+ propagates NaN"
 float F(float x)
 {

@@ -193,6 +193,13 @@ def test_command_exit_codes_rerun_line_and_reports(tmp_path, capsys):
     assert "t/bad" in (out_dir / "index.html").read_text()
 
 
+def test_rerun_line_repeats_the_options_that_changed_the_case(tmp_path, capsys):
+    bad = write(tmp_path, "bad.hlsl", PASSING.replace("-3.0]", "-2.0]"))
+    assert main(["conform", bad, "--no-progress", "--fp", "ieee", "--stable"]) == 1
+    assert (f"rerun: hlslc conform {bad} --executor numpy-float32 --seed 0 --fp ieee --stable"
+            in capsys.readouterr().out)
+
+
 @pytest.mark.parametrize("argv", [["--shard", "3/2"], ["--shard", "x"], ["--executor", "vk"],
                                   ["-j", "0"]])
 def test_bad_command_lines_exit_2(tmp_path, argv, capsys):

@@ -164,7 +164,9 @@ def _work(item):
         case = replace(case, fp=fp)
     if stable:
         case = with_stable(case)
-    return [run_case(case, e, seed) for e in executor_ids]
+    # What the command line changed about the case must be in the printed rerun line too.
+    flags = (("--fp", fp) if fp is not None else ()) + (("--stable",) if stable else ())
+    return [replace(run_case(case, e, seed), rerun_flags=flags) for e in executor_ids]
 
 
 def run_all(cases, args, progress: bool):

@@ -60,6 +60,7 @@ class CaseResult(Record):
     kind: str = "function"
     details: tuple[str, ...] = ()  # failing lanes: inputs, got, expected (a few, as text)
     artifacts: dict[str, Any] = field(default_factory=dict)  # image kind: arrays for the report
+    rerun_flags: tuple[str, ...] = ()  # command-line options the run had (--fp, --stable)
 
     @property
     def worst_ratio(self) -> float:
@@ -74,7 +75,8 @@ class CaseResult(Record):
         """The command that reruns this case alone on this executor with this seed."""
         rel = os.path.relpath(self.path) if not os.path.isabs(self.path) or \
             self.path.startswith(os.getcwd()) else self.path
-        return f"hlslc conform {rel} --executor {self.executor} --seed {self.seed}"
+        extra = "".join(f" {flag}" for flag in self.rerun_flags)
+        return f"hlslc conform {rel} --executor {self.executor} --seed {self.seed}{extra}"
 
 
 # --- inputs -------------------------------------------------------------------------------------

@@ -71,7 +71,9 @@ def test_default_ps_all_light_types(capsys):
 def test_notes_give_trigger_and_fix(capsys):
     main(["check", str(DEFAULT), "-E", "PS", "-T", "ps_5_0", "--hazards"])
     out = capsys.readouterr().out
-    assert "note: triggered by: toEye = -lightVec" in out
+    # the triggering input is searched (tests/test_hazard_search.py checks it triggers)
+    assert out.count("note: triggered by: ") == 2
+    assert "the argument is exactly 0" in out
     assert out.count("note: fixed by --stable:") == 2
 
 

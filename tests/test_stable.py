@@ -60,6 +60,9 @@ CASES = {
     "zero_vector": ("Norm", {"v": [[0.0, 0.0, 0.0]]}, [[0.0, 0.0, 0.0]]),
     "underflow": ("Norm", {"v": [[1e-23, 0.0, 0.0]]}, [[1.0, 0.0, 0.0]]),
     "overflow": ("Norm", {"v": [[3e19, 0.0, 4e19]]}, [[0.6, 0.0, 0.8]]),
+    # the limit of v / |v| as the infinite components grow (docs/stability.md)
+    "inf_component": ("Norm", {"v": [[math.inf, 0.0, 0.0], [-math.inf, math.inf, 0.0]]},
+                      [[1.0, 0.0, 0.0], [-0.5 ** 0.5, 0.5 ** 0.5, 0.0]]),
     "length_underflow": ("Len", {"v": [[3e-23, 4e-23, 0.0]]}, [5e-23]),
     "length_overflow": ("Len", {"v": [[3e30, 4e30, 0.0]]}, [5e30]),
     "length_inf": ("Len", {"v": [[math.inf, 1.0, 0.0]]}, [math.inf]),
@@ -166,3 +169,39 @@ def test_conform_stable_flag(capsys):
 
     c = with_stable(load_case(case))
     assert c.stable and "glslang" in c.not_run
+
+
+# --- FresnelExact at R0 = 1: the division guard and the scaled sqrt of a sum of squares -------
+
+@pytest.mark.parametrize("executor", EXECUTORS)
+def test_fresnel_exact_r0_one(executor):
+    """R0 = 1 is a perfect mirror: reflectance 1 at normal, oblique and grazing incidence (the
+    limit n -> inf of the exact equations); NaN without --stable (inf / inf)."""
+    from hlslc.compiler import Options, compile_file
+    from hlslc.run import gl
+    from hlslc.run import np as run_np
+
+    ref = Path(__file__).resolve().parent.parent / "reference" / "LightingUtil.hlsl"
+    m = compile_file(str(ref), Options()).module
+    inputs = {"R0": np.ones((3, 3)), "normal": np.tile([0.0, 1.0, 0.0], (3, 1)),
+              "lightVec": np.array([[0.0, 1.0, 0.0], [0.0, 0.6, 0.8], [0.0, 0.0, 1.0]])}
+    got = {}
+    for stable in (False, True):
+        if executor == "gl":
+            ev = gl.load_function(m, "FresnelExact", stable=stable)
+        else:
+            ev = run_np.load_function(m, "FresnelExact", dtype=executor[0], fp=executor[1],
+                                      stable=stable)
+        got[stable] = np.asarray(ev(inputs, {})["return"], np.float64)
+    np.testing.assert_allclose(got[True], np.ones((3, 3)), rtol=2 ** -23, atol=0)
+    assert not np.all(np.isfinite(got[False]))
+
+
+def test_hypot_rule_only_on_sums_of_squares():
+    from hlslc.passes.stable import rule_of
+
+    m = compile_source("float A(float a, float c) { return sqrt(a * a - 1.0f + c * c); }\n"
+                       "float B(float a) { return sqrt(a + 1.0f); }\n", "h.hlsl").module
+    rules = [rule_of(n) for f in m.functions for n in nodes(f.body)
+             if getattr(n, "name", None) == "sqrt"]
+    assert rules == ["hypot", None]

@@ -17,8 +17,13 @@ candidate is then kept or dropped by what the program says about its operands:
 * `pow(x, y)`: kept when x can be 0 (a `max(., 0)`, `saturate`, or any non-constant) and y can
   be 0 (not a non-zero constant): pow(0, 0); a cosine base is also flagged for 1 + 2^-23.
 * `acos`/`asin`/`sqrt` of cosines: always kept (rounding pushes a cosine past 1).
-* `length(v)`: not reported on its own (its under/overflow is the scaled length of --stable;
-  the hazard shows where the length is divided by).
+* `length(v)` and `sqrt` of a sum of squares: not reported on their own (their overflow needs
+  |v| > 1.8e19; the hazard shows where a length is divided by).
+
+The `trigger` of a finding is read off the expression's form (a sum `a + b` is zeroed by
+`a = -b`); the input that really triggers a site is searched numerically by
+`hlslc.conform.hazard_search` (which runs the shader, so it lives above the runtimes), and
+`hlslc check` prints that one, falling back to this text without an entry point.
 
 Invariants: findings are in source order (function order, then pre-order), deterministic,
 one per site; functions not reachable from the entry (when there is one) are not analysed --
@@ -40,7 +45,7 @@ class Hazard(Record):
 
     rule: str  # the --stable rule that rewrites it (passes.stable)
     message: str
-    trigger: str  # an input that makes it happen, in the shader's names
+    trigger: str  # the input read off the expression, in the shader's names (static)
     fix: str  # what --stable does there
     span: Span | None
 
@@ -198,5 +203,10 @@ def _length(e: ir.Intrinsic, env):
     return None
 
 
+def _hypot(e: ir.Intrinsic, env):
+    # sqrt of a sum of squares overflows only past |t| ~ 1.8e19, like a length: not reported
+    return None
+
+
 _CHECKS = {"normalize": _normalize, "divide": _divide, "pow": _pow, "cosine": _cosine,
-           "sqrt": _sqrt, "length": _length}
+           "sqrt": _sqrt, "length": _length, "hypot": _hypot}

@@ -40,6 +40,7 @@ from hlslc.ir.types import (
     Scalar,
     ScalarKind,
     Type,
+    is_resource,
     scalar,
     scalar_of,
     shape_of,
@@ -62,6 +63,8 @@ def capability_names(name: str, t: Type, *more: Type) -> tuple[str, ...]:
     """The capability names that make intrinsic/op `name` on arguments of types `t`, `more`
     native: `name`, `name.k` for t's component class, and for `mul` of operands that have
     no dimension of 1 (a product a backend can spell as its own), `mul.mat`."""
+    if is_resource(t):  # a resource method (RESOURCE_METHODS): one name, no classes
+        return (name,)
     names = (name, f"{name}.{_CLASS[scalar_of(t).kind]}")
     if name == "mul" and not any(1 in shape_of(x) for x in (t, *more)):
         names += ("mul.mat",)
@@ -89,15 +92,7 @@ def op_key(e: ir.Expr) -> str | None:
 
 def legalize(module: ir.Module, native: frozenset[str]) -> ir.Module:
     """`module` with everything not in `native` expanded (see the module docstring)."""
-    lz = _Legalizer(native)
-    functions = tuple(_with_body(f, lz.block(f.body)) for f in module.functions)
-    lz.hoist = False
-    globals_ = tuple(g if g.init is None else replace(g, init=lz.expr(g.init))
-                     for g in module.globals)
-    if all(a is b for a, b in zip(functions, module.functions, strict=True)) and \
-            all(a is b for a, b in zip(globals_, module.globals, strict=True)):
-        return module
-    return replace(module, functions=functions, globals=globals_)
+    return _Legalizer(native).module(module)
 
 
 def _with_body(f: ir.Function, body: ir.Block) -> ir.Function:
@@ -119,7 +114,7 @@ def _cheap(e: ir.Expr) -> bool:
 class Builder:
     """What an expansion rule builds IR with; every node gets the replaced node's span."""
 
-    def __init__(self, lz: _Legalizer, span, rule: str) -> None:
+    def __init__(self, lz: Rewriter, span, rule: str) -> None:
         self.lz = lz
         self.span = span
         self.rule = rule
@@ -221,15 +216,39 @@ def _result(name: str, args) -> Type:
     return t
 
 
-class _Legalizer:
-    def __init__(self, native: frozenset[str]) -> None:
-        self.native = native
-        self.rows = "bool_matrices" not in native
+class Rewriter:
+    """The public seam for IR -> IR expression rewrites (`legalize`, `--stable`, `--fast`).
+
+    It walks every statement of a module and rewrites each expression bottom-up through
+    `node(e)`, which a subclass overrides (here it returns `e` unchanged).  A rewrite builds
+    its replacement with a `Builder(self, span, rule)`: `Builder.let` binds an operand read
+    twice to a fresh local, appended to `self.pending` and declared just before the current
+    statement (at the end of a loop's `cond_prelude` for its condition); a rewrite may also
+    append whole statements there (an `if` for a rare slow path) while `self.hoist` is true.
+    In a static initializer `hoist` is false: nothing can precede it, so operands are
+    repeated and no statement may be added.  `module(m)` runs the walk over every function
+    body and global initializer and returns `m` itself when nothing changed.
+    """
+
+    def __init__(self) -> None:
         self.pending: list[ir.Stmt] = []
         self.hoist = True
 
-    def is_native(self, name: str, *types: Type) -> bool:
-        return any(n in self.native for n in capability_names(name, *types))
+    def module(self, module: ir.Module) -> ir.Module:
+        """`module` with `node` applied to every expression (see the class docstring)."""
+        functions = tuple(_with_body(f, self.block(f.body)) for f in module.functions)
+        self.hoist = False
+        globals_ = tuple(g if g.init is None else replace(g, init=self.expr(g.init))
+                         for g in module.globals)
+        self.hoist = True
+        if all(a is b for a, b in zip(functions, module.functions, strict=True)) and \
+                all(a is b for a, b in zip(globals_, module.globals, strict=True)):
+            return module
+        return replace(module, functions=functions, globals=globals_)
+
+    def node(self, e: ir.Expr) -> ir.Expr:
+        """One node whose operands are already rewritten; the identity here."""
+        return e
 
     # --- statements --------------------------------------------------------------------------
 
@@ -287,6 +306,18 @@ class _Legalizer:
                 stack.append((e, True))
                 stack.extend((c, False) for c in children(e))
         return done[id(root)]
+
+
+class _Legalizer(Rewriter):
+    """The rewrite of `legalize`: `node` expands what `native` lacks."""
+
+    def __init__(self, native: frozenset[str]) -> None:
+        super().__init__()
+        self.native = native
+        self.rows = "bool_matrices" not in native
+
+    def is_native(self, name: str, *types: Type) -> bool:
+        return any(n in self.native for n in capability_names(name, *types))
 
     def node(self, e: ir.Expr) -> ir.Expr:
         """One node whose operands are already legal."""

@@ -11,8 +11,10 @@ The rewrites (each replaces one node; its operands are bound once with `Builder.
 
 * `normalize(v)`: `v / sqrt(d2)` with `d2 = dot(v, v)` where d2 is a finite normal float32
   number (2^-126 < d2 < inf), else the scaled form `w * rsqrt(dot(w, w))`, `w = v / max|v_i|`,
-  exact for |v|^2 that underflows or overflows, and 0 for the zero vector.  The fallback is a
-  branch taken only by the lanes that need it (`_guarded`): the common path costs two compares.
+  exact for |v|^2 that underflows or overflows, and 0 for the zero vector; a vector with an
+  infinite component normalizes to the direction of its infinite components (the limit).
+  The fallback is a branch taken only by the lanes that need it (`_guarded`): the common
+  path costs two compares and an or.
 * `length(v)`: `sqrt(d2)` in the same range, else `max|v_i| * sqrt(dot(w, w))` (0 for 0,
   inf for an infinite component).
 * float `a / b` with a denominator that is neither a non-zero constant nor a sum with a
@@ -28,7 +30,12 @@ The rewrites (each replaces one node; its operands are bound once with `Builder.
   base that is a dot product (through max/min/saturate: the Blinn-Phong and spot-cone
   cosines) is clamped to [y == 0 ? 1 : 0, 1] instead -- rounding can push the cosine of unit
   vectors to 1 + 2^-23, which pow(., 1e7) turns into 3.3, and a negative cosine raised to a
-  power (NaN in D3D) becomes 0 -- with pow(1, inf) fixed in a branch on isinf(y).
+  power (NaN in D3D) becomes 0 -- computed as pow(max(cos, lo), y) with the result 1 where
+  the base is >= 1 (a branch: pow(1, y) = 1 for every y, inf included).
+* `sqrt(t*t + rest)` (a sum with a squared term): where the sum overflows, `s * sqrt((t/s)^2 +
+  rest/s/s)` with s = max |t| over the squared terms -- FresnelExact's g = sqrt(eta^2 - 1 +
+  c^2) at R0 = 1 (eta = 2 / 2^-126 = 2^127 by the division guard) is 2^127, so the
+  reflectance is its limit 1 instead of inf / inf = NaN.
 * `acos(x)`, `asin(x)` of a dot product: x clamped to [-1, 1]; `sqrt(a - b)` where b holds a
   dot product (1 - cos^2): the operand clamped to >= 0.
 
@@ -51,8 +58,7 @@ import math
 from hlslc.ir import nodes as ir
 from hlslc.ir.types import Scalar, Vector, scalar_of
 from hlslc.ir.walk import nodes
-from hlslc.passes.legalize import Builder, _Legalizer
-from hlslc.record import replace
+from hlslc.passes.legalize import Builder, Rewriter
 
 LO = 2.0 ** -126  # the smallest normal float32: below it |v|^2 has lost bits
 HI = math.inf  # |v|^2 overflowed; a finite |v|^2 is accurate (each term is at most it)
@@ -64,16 +70,7 @@ _PASS_THROUGH = ("max", "min", "saturate", "clamp")
 
 def stabilize(module: ir.Module) -> ir.Module:
     """`module` with every hazard of the module docstring rewritten."""
-    st = _Stabilizer()
-    functions = tuple(f if (b := st.block(f.body)) is f.body else replace(f, body=b)
-                      for f in module.functions)
-    st.hoist = False
-    globals_ = tuple(g if g.init is None else replace(g, init=st.expr(g.init))
-                     for g in module.globals)
-    if all(a is b for a, b in zip(functions, module.functions, strict=True)) and \
-            all(a is b for a, b in zip(globals_, module.globals, strict=True)):
-        return module
-    return replace(module, functions=functions, globals=globals_)
+    return _Stabilizer().module(module)
 
 
 def rule_of(e: ir.Expr) -> str | None:
@@ -88,6 +85,8 @@ def rule_of(e: ir.Expr) -> str | None:
         if e.name == "sqrt" and isinstance(e.args[0], ir.Binary) and e.args[0].op == "-" \
                 and any(from_dot(n) for n in nodes(e.args[0].rhs) if isinstance(n, ir.Expr)):
             return "sqrt"
+        if e.name == "sqrt" and _has_square(e.args[0]):
+            return "hypot"
         return None
     if isinstance(e, ir.Binary) and e.op == "/" and scalar_of(e.type).kind.is_float \
             and not _nonzero_constant(e.rhs) and not positive_sum(e.rhs):
@@ -121,18 +120,47 @@ def from_dot(e: ir.Expr) -> bool:
             return False
 
 
+def sum_terms(e: ir.Expr) -> list[tuple[float, ir.Expr]]:
+    """The signed terms of a `+`/`-` tree (`a*a - 1 + c*c` -> [(1, a*a), (-1, 1), (1, c*c)]);
+    a node that is not a float `+`/`-` is one term."""
+    out: list[tuple[float, ir.Expr]] = []
+    stack = [(1.0, e)]
+    while stack:
+        sign, x = stack.pop()
+        if isinstance(x, ir.Binary) and x.op in ("+", "-") and scalar_of(x.type).kind.is_float:
+            stack.append((sign if x.op == "+" else -sign, x.rhs))
+            stack.append((sign, x.lhs))
+        else:
+            out.append((sign, x))
+    return out
+
+
+def square_base(t: ir.Expr) -> ir.Expr | None:
+    """t of a term `t * t` (through a splat), else None."""
+    while isinstance(t, ir.Splat):
+        t = t.value
+    if isinstance(t, ir.Binary) and t.op == "*" and t.lhs == t.rhs:
+        return t.lhs
+    return None
+
+
+def _has_square(e: ir.Expr) -> bool:
+    terms = sum_terms(e)
+    return len(terms) > 1 and any(square_base(t) is not None for _, t in terms)
+
+
 def _nonzero_constant(e: ir.Expr) -> bool:
     while isinstance(e, ir.Splat):
         e = e.value
     return isinstance(e, ir.Literal) and float(e.value) != 0.0
 
 
-class _Stabilizer(_Legalizer):
-    """The legalizer's statement walk (pending locals, loop preludes), with `node` rewriting
-    the hazards instead of expanding intrinsics."""
+class _Stabilizer(Rewriter):
+    """The shared statement walk (`legalize.Rewriter`: pending locals, loop preludes), with
+    `node` rewriting the hazards."""
 
     def __init__(self) -> None:
-        super().__init__(frozenset())
+        super().__init__()
         self.building = False
 
     def node(self, e: ir.Expr) -> ir.Expr:
@@ -196,11 +224,21 @@ def _normalize(b: Builder, e: ir.Intrinsic) -> ir.Expr:
     v = b.let(e.args[0], "v")
     d2 = b.let(b.call("dot", v, v), "d2")
     # v / sqrt(d2) rather than v * rsqrt(d2): the same rounding class (GLSL 4.30 s4.7.1
-    # bounds both), and on NumPy, where rsqrt is 1 / sqrt, one pass fewer.
+    # bounds both), and on NumPy, where rsqrt is 1 / sqrt, one pass fewer.  (Sharing
+    # q = sqrt(d2) and 1 / q between the result and a one-compare test q + 1/q >= 2^63 was
+    # measured slower on NumPy: a multiply costs about what a division does there.)
     fast = b.bin("/", v, b.splat(b.call("sqrt", d2), v.type))
 
     def slow(b: Builder, _fast: ir.Expr) -> ir.Expr:
-        w, _ = _scaled(b, v)
+        w, s = _scaled(b, v)
+        if isinstance(v.type, Vector):
+            # An infinite component makes v / max|v_i| NaN (inf / inf); the limit of v / |v|
+            # as those components grow is the direction of the infinite ones alone:
+            # (inf, 0, 0) -> (1, 0, 0), (-inf, inf, 0) -> (-1, 1, 0) / sqrt(2).
+            inf = b.bin("==", b.call("abs", v), b.lit(v, HI))
+            sign = b.sel(b.bin(">", v, b.lit(v, 0)), b.lit(v, 1), b.lit(v, -1))
+            w_inf = b.sel(inf, sign, b.lit(v, 0))
+            w = b.let(b.sel(b.splat(b.bin("==", s, b.lit(s, HI)), inf.type), w_inf, w), "w")
         return b.bin("*", w, b.splat(b.call("rsqrt", _unit_dot(b, w)), v.type))
     return _guarded(b, _out_of_range(b, d2), fast, slow)
 
@@ -233,17 +271,19 @@ def _pow(b: Builder, e: ir.Intrinsic) -> ir.Expr:
     y = b.let(y, "y")
     one, zero = b.lit(y, 1), b.lit(y, 0)
     if from_dot(x) and isinstance(e.type, Scalar):
-        # The cosine clamped to [lo, 1] with lo = (y == 0 ? 1 : 0): pow(0, 0) becomes
-        # pow(1, 0) = 1, and for an exponent that is lane-invariant (a material or light
-        # constant) lo costs nothing per lane -- the clamp is the max the source already has
-        # plus one min.  pow(1, +-inf) (NaN as exp2(inf * 0)) is fixed in a branch on isinf(y),
-        # also lane-invariant in practice.
+        # The cosine raised to y, x = max(cos, lo) with lo = (y == 0 ? 1 : 0), and 1 wherever
+        # x >= 1: rounding can push the cosine of unit vectors to 1 + 2^-23 (pow(., 1e7) =
+        # 3.3), pow(1, +-inf) is NaN as exp2(inf * 0), and at y == 0 every lane has x >= 1,
+        # so pow(0, 0) = 1.  The source's max(., 0) becomes max(., lo) -- the same op, lo is
+        # lane-invariant for a material or light exponent -- and the clamp to 1 is a branch
+        # no lane takes in practice (x == 1 exactly needs n == h), one compare per lane
+        # instead of a min: the same values as min(max(cos, lo), 1) with pow(1, y) = 1.
         lo = b.sel(b.bin("==", y, zero), one, zero)
-        x = b.let(b.call("min", b.call("max", _cosine_of(x), lo), one), "x")
+        x = b.let(b.call("max", _cosine_of(x), lo), "x")
 
-        def at_inf(b: Builder, r: ir.Expr) -> ir.Expr:
-            return b.sel(b.bin("==", x, one), one, r)
-        return _guarded(b, b.call("isinf", y), b.call("pow", x, y, type=e.type), at_inf)
+        def at_one(b: Builder, _r: ir.Expr) -> ir.Expr:
+            return one
+        return _guarded(b, b.bin(">=", x, one), b.call("pow", x, y, type=e.type), at_one)
     x = b.let(x, "x")
     trivial = b.bin("||", b.bin("==", y, zero), b.bin("==", x, one))
     return b.sel(trivial, one, b.call("pow", x, y, type=e.type))
@@ -268,8 +308,42 @@ def _sqrt(b: Builder, e: ir.Intrinsic) -> ir.Expr:
     return b.call("sqrt", b.sel(b.bin("<", x, b.lit(x, 0)), b.lit(x, 0), x), type=e.type)
 
 
+def _hypot(b: Builder, e: ir.Intrinsic) -> ir.Expr:
+    """sqrt(t*t + rest) with t*t overflowed: s * sqrt((t/s)^2 + rest/s/s), s = max |t_i|
+    over the squared terms -- the scaled length of a sum of squares (FresnelExact's
+    g = sqrt(eta^2 - 1 + c^2) with eta = 2^127 at R0 = 1 is 2^127, not inf)."""
+    terms = [(sign, t, square_base(t)) for sign, t in sum_terms(e.args[0])]
+    terms = [(sign, t, None if q is None else b.let(q, "t")) for sign, t, q in terms]
+    arg = b.let(e.args[0], "a")
+    over = b.let(b.bin(">=", arg, b.lit(arg, HI)), "over")
+    bad = over if isinstance(over.type, Scalar) else b.call("any", over)
+
+    def slow(b: Builder, fast: ir.Expr) -> ir.Expr:
+        s = None
+        for _sign, _t, q in terms:
+            if q is not None:
+                a = b.call("abs", q)
+                s = a if s is None else b.call("max", s, b.splat(a, s.type) if
+                                                isinstance(a.type, Scalar) else a)
+        s = b.let(s, "s")
+        safe = b.let(b.sel(b.bin(">", s, b.lit(s, 0)), s, b.lit(s, 1)), "safe")
+        total = None
+        for sign, t, q in terms:
+            if q is not None:
+                w = b.bin("/", q, safe)
+                part = b.bin("*", w, w)
+            else:
+                part = b.bin("/", b.bin("/", t, safe), safe)
+            part = part if sign > 0 else b.un("-", part)
+            total = part if total is None else b.bin("+", total, part)
+        scaled = b.bin("*", safe, b.call("sqrt", total, type=e.type))
+        scaled = scaled if scaled.type == e.type else b.splat(scaled, e.type)
+        return b.sel(over, scaled, fast)
+    return _guarded(b, bad, b.call("sqrt", arg, type=e.type), slow)
+
+
 _RULES = {"normalize": _normalize, "length": _length, "divide": _divide, "pow": _pow,
-          "cosine": _cosine, "sqrt": _sqrt}
+          "cosine": _cosine, "sqrt": _sqrt, "hypot": _hypot}
 
 
 

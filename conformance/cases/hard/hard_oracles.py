@@ -120,3 +120,31 @@ def pixel(pos_w, normal_w, eye, ambient, albedo, r0, roughness, light, kind="dir
     out = np.concatenate([lit + (_f(ambient) * _f(albedo))[..., :3],
                           np.broadcast_to(_f(albedo)[..., 3:], lit.shape[:-1] + (1,))], axis=-1)
     return out
+
+
+def normalize_limit(v):
+    """normalize(v) with infinite components: the limit of v / |v| as they grow -- the unit
+    vector along the signs of the infinite components (finite components vanish beside
+    them).  A vector without an infinite component is normalized as usual."""
+    v = _f(v)
+    inf = np.isinf(v)
+    some = inf.any(axis=-1, keepdims=True)
+    w = np.where(some, np.where(inf, np.sign(v), 0.0), v)
+    return _normalize(w)
+
+
+def fresnel_exact_limit(r0, normal, light_vec):
+    """The exact unpolarized Fresnel reflectance from air (n from R0 = ((n-1)/(n+1))^2,
+    g = sqrt(n^2 - 1 + c^2), F = 1/2 ((g-c)/(g+c))^2 (1 + ((c(g+c)-1)/(c(g-c)+1))^2)), with
+    its limit 1 at R0 = 1 (n -> inf: a perfect mirror reflects everything at every angle)."""
+    r0 = _f(r0)
+    c = _col(_saturate(_dot(normal, light_vec)))
+    one = r0 >= 1.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = np.sqrt(np.where(one, 0.25, r0))
+        n = (1.0 + s) / (1.0 - s)
+        g = np.sqrt(n * n - 1.0 + c * c)
+        a = (g - c) / (g + c)
+        b = (c * (g + c) - 1.0) / (c * (g - c) + 1.0)
+        f = 0.5 * a * a * (1.0 + b * b)
+    return np.where(one, 1.0, f)

@@ -528,7 +528,7 @@ def fold_uniforms(module: ir.Module, values: dict) -> ir.Module:
     for f in module.functions:
         for _ in range(_ROUNDS):  # a scalarized local can make the next one foldable
             new = scalarize_splat_locals(folder.function(f))
-            if new is f:
+            if new is f or new == f:  # (a round may rebuild equal nodes)
                 break
             f = new
         funcs.append(f)

@@ -2,7 +2,7 @@
 
 Stage: command.  With no SCENE it draws the built-in LitColumns scene
 (reference/scenes/litcolumns.toml).  Options: `--backend gl|numpy`, `--shader FILE`
-(Default.hlsl-compatible), `--per-vertex` (reference/PerVertex.hlsl, GL), `--size WxH`,
+(Default.hlsl-compatible), `--per-vertex` (reference/PerVertex.hlsl), `--size WxH`,
 `--frames N` (animated scenes; frame resources count the uploads), `--generic` (the 16-light
 uber-shader, no folding, no culling), `--explain` (what specialization removed), `--diff
 OTHER.png` (a heatmap of the 8-bit differences next to the output) and `-o OUT.png|.gif`.
@@ -33,7 +33,7 @@ def add_options(p) -> None:
     p.add_argument("--shader", default=None, metavar="FILE",
                    help="pixel/vertex shader (default: reference/Default.hlsl)")
     p.add_argument("--per-vertex", action="store_true", dest="per_vertex",
-                   help="per-vertex lighting (reference/PerVertex.hlsl; GL only)")
+                   help="per-vertex lighting (reference/PerVertex.hlsl)")
     p.add_argument("--size", default="640x480", metavar="WxH")
     p.add_argument("--frames", type=int, default=1, metavar="N")
     p.add_argument("--generic", action="store_true",
@@ -82,7 +82,8 @@ def _render(args, scene, p, size):
                   f"{sum(out.uploads)} bytes ({', '.join(f'{k:.1f}' for k in kib[:8])}"
                   f"{' ...' if len(kib) > 8 else ''} KiB per frame)", file=sys.stderr)
         else:
-            frames = [render.render_numpy(scene, p, size, t=k / scene.fps, shader=args.shader)
+            frames = [render.render_numpy(scene, p, size, t=k / scene.fps, shader=args.shader,
+                                          per_vertex=args.per_vertex)
                       for k in range(args.frames)]
     except GLUnavailable as exc:
         from hlslc.diagnostics import CompileError, Diagnostic
@@ -100,9 +101,6 @@ def cmd_render(args) -> int:
     size = _size(args.size)
     if args.frames < 1 or args.frames > 10000:
         raise UsageError(f"--frames {args.frames}: expected 1..10000")
-    if args.per_vertex and args.backend == "numpy":
-        raise UsageError("--per-vertex renders on GL only (the NumPy renderer shades a "
-                         "per-pixel G-buffer)")
     if args.per_vertex and args.shader:
         raise UsageError("--per-vertex and --shader go separately")
     if args.shader and not os.path.isfile(args.shader):
@@ -127,7 +125,7 @@ def cmd_render(args) -> int:
         except ValueError:  # more lights of a kind than the uber-shader has slots
             generic = None
         if not p.generic and generic is not None:
-            print(render.ir_sizes(scene, p, generic, args.shader))
+            print(render.ir_sizes(scene, p, generic, args.shader, size))
     try:
         frames = _render(args, scene, p, size)
     except ValueError as exc:  # the shader does not fit the renderer (its PS inputs, say)

@@ -23,3 +23,33 @@ float4 PS_Normal(VertexOut pin) : SV_Target
 {
     return float4(pin.NormalW, 1.0f);
 }
+
+// Per-vertex lighting on NumPy: the NumPy renderer evaluates PerVertex.hlsl's VS per vertex
+// and hands its colours in as a vertex attribute; GL only transforms (the same expression as
+// PerVertex.hlsl's VS, so the same pixels) and interpolates them, as it interpolates the
+// colour of PerVertex.hlsl on GL.
+struct ColorIn
+{
+    float3 PosL  : POSITION;
+    float4 Color : COLOR;
+};
+
+struct ColorOut
+{
+    float4 PosH  : SV_POSITION;
+    float4 Color : COLOR;
+};
+
+ColorOut VS_Color(ColorIn vin)
+{
+    ColorOut vout;
+    float4 posW = mul(float4(vin.PosL, 1.0f), gWorld);
+    vout.PosH = mul(posW, gViewProj);
+    vout.Color = vin.Color;
+    return vout;
+}
+
+float4 PS_Color(ColorOut pin) : SV_Target
+{
+    return pin.Color;
+}

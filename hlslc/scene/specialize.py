@@ -11,8 +11,9 @@ Stage: scene -> compile plan (before the passes).  `plan(scene)` decides:
   members the scene never changes (ambient light, eye position, each static light of
   gLights) and, per draw, the material's values when that material is not animated (so each
   material gets its own folded program);
-* the culling plan for the NumPy renderer: point and spot lights whose FalloffEnd leaves part
-  of the image unlit are evaluated only on the pixels within range (see render.py).
+* the culling plan: on NumPy, point and spot lights are evaluated only on the pixels within
+  range (see render.py); on GL, `draw_slots` gives each draw only the local lights that can
+  reach its object's bounding sphere.
 
 `plan(scene, generic=True)` is the uber-shader the issue compares against: 3 directional +
 6 point + 7 spot = 16 light slots whatever the scene holds, unused slots zero-strength,
@@ -83,10 +84,11 @@ class Plan:
                              "unrolled, calls inlined, their values folded)")
             lines.append(f"  folded per pass (GL and NumPy): {', '.join(names)}")
         for name, values in self.material_constants.items():
-            lines.append(f"  folded per draw on NumPy (material {name}): {', '.join(values)}")
+            lines.append(f"  folded per draw, one program per material (GL and NumPy; material "
+                         f"{name}): {', '.join(values)}")
         if self.cull:
-            lines.append("  culled (NumPy): point/spot lights evaluated only on pixels within "
-                         "FalloffEnd")
+            lines.append("  culled per pixel (NumPy): each point/spot light evaluated only on "
+                         "the pixels within its FalloffEnd (and a spot's cone), gathered")
         return "\n".join(lines)
 
 
@@ -225,3 +227,114 @@ def plan(scene: Scene, generic: bool = False) -> Plan:
     return Plan(False, counts, kept, pass_constants, material_constants, cull=(p + s) > 0,
                 removed=removed)
 
+
+
+def draw_slots(scene: Scene, p: Plan) -> list[tuple[int, ...]] | None:
+    """Per object, the gLights slots (indices into `p.slots`) that may light it: GL's
+    per-draw light culling.  A point or spot light that reaches none of the object's
+    bounding sphere (`_reaches_nothing` on that one sphere: out of range, or a cone that
+    covers none of it) adds exactly 0 to its pixels, so that draw's program leaves it out.
+    The directional lights stay, and so does every slot up to the last animated one (its
+    values are a uniform read at its index in cbPass, which must not move).  None when
+    nothing can be culled: the generic plan, no local lights, or moving objects."""
+    if p.generic or not p.cull:
+        return None
+    spheres = bounds(scene)
+    if spheres is None:
+        return None
+    state = p.scene(scene)
+    folded = p.pass_constants.get("gLights") or [None] * len(p.slots)
+    fixed = max([i + 1 for i, x in enumerate(folded) if x is None] + [p.counts[0]])
+    out = []
+    for sphere in spheres:
+        out.append(tuple(i for i, light in enumerate(state.lights)
+                         if i < fixed or _reaches_nothing(light, [sphere]) is None))
+    return out
+
+
+TILES = 4  # GL screen tiles per axis for the large draws (`draw_tiles`)
+
+
+def screen_rect(lo, hi, view_proj: np.ndarray, w: int, h: int, near: float):
+    """(x0, x1, y0, y1), pixel columns and rows (row 0 at the top, ends exclusive) that the
+    part of the box [lo, hi] (world space) in front of the near plane may cover, one pixel of
+    margin: the box cut by the plane clip.w = near (the rasterizer draws nothing nearer) is
+    convex, its vertices are the corners in front and the points where the box's edges
+    cross the plane, and a perspective projection maps it onto the hull of their images.
+    (0, 0, 0, 0) when all of it lies behind the plane."""
+    lo, hi = np.asarray(lo, np.float64), np.asarray(hi, np.float64)
+    corners = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                        for z in (lo[2], hi[2])])
+    clip = corners @ view_proj
+    points = [c for c in clip if c[3] >= near]
+    for i in range(8):
+        for bit in (1, 2, 4):  # the box's 12 edges: corners whose indices differ in one bit
+            j = i | bit
+            if j == i:
+                continue
+            a, b = clip[i], clip[j]
+            if (a[3] - near) * (b[3] - near) < 0:
+                points.append(a + (b - a) * ((near - a[3]) / (b[3] - a[3])))
+    if not points:
+        return (0, 0, 0, 0)
+    pts = np.array(points)
+    cols = (pts[:, 0] / pts[:, 3] + 1.0) * 0.5 * w
+    rows = (1.0 - pts[:, 1] / pts[:, 3]) * 0.5 * h
+    x0, x1 = max(int(np.floor(cols.min())) - 1, 0), min(int(np.ceil(cols.max())) + 1, w)
+    y0, y1 = max(int(np.floor(rows.min())) - 1, 0), min(int(np.ceil(rows.max())) + 1, h)
+    return (x0, max(x1, x0), y0, max(y1, y0))
+
+
+def draw_tiles(scene: Scene, p: Plan, size: tuple[int, int], slots):
+    """GL's per-tile light culling, for the draws that cover much of the image (a quarter of
+    it or more: the floor): per object None (drawn whole) or a list of (scissor, slots) --
+    the object drawn once per screen tile (TILES x TILES) it may cover, scissored to the
+    tile (GL window coordinates), with only the lights of its `draw_slots` whose range can
+    project into the tile (`screen_rect` of the FalloffEnd sphere).  Exact like per-draw
+    culling: a pixel shades a point of the object that projects into the pixel, so a
+    light whose sphere projects outside the tile adds exactly 0 there.  None when the
+    camera moves."""
+    if slots is None or any(a.target[0] == "camera" for a in scene.animations):
+        return None  # (a moving camera moves every rectangle: no tiles)
+    w, h = size
+    state = p.scene(scene)
+    vp = state.cb_pass(w, h)["gViewProj"]
+    near = float(state.camera.near) * (1 - 1e-6)
+    spheres = bounds(scene)
+    folded = p.pass_constants.get("gLights") or [None] * len(p.slots)
+    fixed = max([i + 1 for i, x in enumerate(folded) if x is None] + [p.counts[0]])
+    def reach_rect(light, lo, hi):
+        """The screen rect of the part of the light's FalloffEnd sphere inside the object's
+        box [lo, hi]: along each axis k the points of the sphere in the box lie within
+        sqrt(r^2 - sum over the other axes of the distance to the box) of the centre."""
+        c = np.asarray(light.values["Position"], np.float64)
+        r = float(light.values["FalloffEnd"]) * (1 + 1e-5) + 1e-5
+        gap = np.maximum(np.maximum(lo - c, c - hi), 0.0) ** 2
+        if gap.sum() > r * r:
+            return (0, 0, 0, 0)
+        e = np.sqrt(np.maximum(r * r - (gap.sum() - gap), 0.0))
+        return screen_rect(np.maximum(c - e, lo), np.minimum(c + e, hi), vp, w, h, near)
+
+    xs = [round(k * w / TILES) for k in range(TILES + 1)]
+    ys = [round(k * h / TILES) for k in range(TILES + 1)]
+    out = []
+    for (_n, _c, _r, verts), mine in zip(spheres, slots, strict=True):
+        lo, hi = verts.min(0), verts.max(0)
+        box = screen_rect(lo, hi, vp, w, h, near)
+        if len(mine) <= fixed or (box[1] - box[0]) * (box[3] - box[2]) < w * h / 4:
+            out.append(None)
+            continue
+        rects = [None if i < fixed else reach_rect(x, lo, hi)
+                 for i, x in enumerate(state.lights)]
+        tiles = []
+        for ty in range(TILES):
+            for tx in range(TILES):
+                x0, x1, y0, y1 = xs[tx], xs[tx + 1], ys[ty], ys[ty + 1]
+                if x1 <= box[0] or x0 >= box[1] or y1 <= box[2] or y0 >= box[3]:
+                    continue
+                keep = tuple(i for i in mine if rects[i] is None or not (
+                    x1 <= rects[i][0] or x0 >= rects[i][1] or y1 <= rects[i][2] or
+                    y0 >= rects[i][3]))
+                tiles.append(((x0, h - y1, x1 - x0, y1 - y0), keep))
+        out.append(tiles)
+    return out

@@ -10,13 +10,31 @@ from __future__ import annotations
 import os
 
 from hlslc.diagnostics import CompileError, Diagnostics
-from hlslc.ir.nodes import Module
 from hlslc.record import Record, field, replace
 from hlslc.source import SourceFile, read_source
 
+TYPE_CHECKING = False  # (typing's costs milliseconds; the IR is imported when compiling)
+if TYPE_CHECKING:
+    from hlslc.ir.nodes import Module
+    from hlslc.preprocess import Preprocessed
+
 # Profiles dxc accepts for the stages we support: vs_5_0, ps_5_1, cs_6_6, ...
 _STAGES = ("vs", "ps", "cs")
-_VERSIONS = ("5_0", "5_1") + tuple(f"6_{m}" for m in range(0, 9))
+_VERSIONS = ("4_0", "4_1", "5_0", "5_1") + tuple(f"6_{m}" for m in range(0, 9))
+
+
+_OTHER_STAGES = {"hs": "hull", "ds": "domain", "gs": "geometry", "ms": "mesh",
+                 "as": "amplification", "lib": "library"}
+
+
+def unsupported_stage(profile: str) -> str | None:
+    """'-T hs_5_0: hull shaders ...' when the profile names a stage hlslc does not compile
+    (a file may still hold such code beside its VS/PS/CS: front.stages sets it aside)."""
+    stage = profile.partition("_")[0]
+    if stage not in _OTHER_STAGES:
+        return None
+    return (f"-T {profile}: {_OTHER_STAGES[stage]} shaders are not supported; hlslc compiles "
+            "vertex, pixel and compute shaders (vs_*, ps_*, cs_*)")
 
 
 def stage_of_profile(profile: str) -> str | None:
@@ -62,12 +80,15 @@ def compile_file(path: str, options: Options | None = None) -> Compiled:
 
 
 def _compile(source: SourceFile, options: Options, diags: Diagnostics | None = None) -> Compiled:
-    from hlslc.front.lower import lower
-    from hlslc.front.parser import parse
-    from hlslc.passes.reachable import callees_first
+    diags = diags or Diagnostics()
+    return compile_preprocessed(source, preprocess_source(source, options, diags), options,
+                                diags)
+
+
+def preprocess_source(source: SourceFile, options: Options, diags: Diagnostics) -> Preprocessed:
+    """The first stage alone (the compile command keys its cache on the result)."""
     from hlslc.preprocess import preprocess
 
-    diags = diags or Diagnostics()
     include_dirs = list(options.include_dirs)
     pre = preprocess(
         source,
@@ -79,6 +100,16 @@ def _compile(source: SourceFile, options: Options, diags: Diagnostics | None = N
         diags=diags,
     )
     diags.check()
+    return pre
+
+
+def compile_preprocessed(source: SourceFile, pre: Preprocessed, options: Options,
+                         diags: Diagnostics) -> Compiled:
+    """The stages after the preprocessor, on `preprocess_source`'s result for `source`."""
+    from hlslc.front.lower import lower
+    from hlslc.front.parser import parse
+    from hlslc.passes.reachable import callees_first
+
     tu = parse(pre.text, pre.origin, diags)
     diags.check()
     module = lower(

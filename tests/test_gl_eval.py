@@ -203,7 +203,7 @@ def test_calls_reuse_gl_objects_and_results_do_not_alias():
     np.testing.assert_array_equal(first["return"][:, 1], b)
     np.testing.assert_array_equal(second["return"][:, 2], (a[:10] + 1) * b[:10])
     big = ev({"a": np.ones(70000, np.float32), "b": np.full(70000, 2)})  # grows the buffers
-    assert pool.buffers["lane inputs"] is not bufs["lane inputs"]
+    assert any(pool.buffers[k] is not v for k, v in bufs.items())
     np.testing.assert_array_equal(big["return"][-1], [1, 2, 2, -1])
 
 

@@ -5,15 +5,21 @@ module, one of its functions and the contract's input and output leaves (`hlslc.
 defines them; this module only lays them out), `emit_lane_program` returns a `LaneProgram`:
 the GLSL of a compute shader and the word layout the runtime packs and unpacks.
 
-Inputs are 32-bit words of one storage buffer and outputs of another, in an explicit layout
-chosen here (no std430 rules), so integers and float bits round-trip exactly: with P = N
-rounded up to a multiple of 4 (`LaneProgram.padded`), each leaf (`Slot`) owns the region of
-`N * words` words starting at word `P * offset`, lane-major inside it (lane l's components
-at `P * offset + l * words + j`), so the runtime moves each leaf with one contiguous copy and
-reads each output as a contiguous view.  Regions start on 16-byte boundaries, so an output
-of 2 or 4 words per lane (a `float4`) is stored with one `uvec2`/`uvec4` store per lane
-through an aliased view of the buffer -- on llvmpipe that is measurably faster than four
-scalar stores.  `main` reads the
+Inputs and outputs are 32-bit words of storage buffers in an explicit layout chosen here (no
+std430 rules), so integers and float bits round-trip exactly.  Outputs share one buffer: with
+P = N rounded up to a multiple of 4 (`LaneProgram.padded`), each leaf (`Slot`) owns the
+region of `N * words` words starting at word `P * offset`, lane-major inside it (lane l's
+components at `P * offset + l * words + j`), so the runtime reads each output as a
+contiguous view.  Inputs are laid out the same way, lane-major per leaf, and each leaf has
+its own storage block (`Slot.binding`: B, then B + 2, B + 3, ... where B, with B + 1 for the
+outputs, is the first binding the module's own storage buffers leave free) when at most
+`MAX_LEAF_BLOCKS` leaves are read: each leaf's words are then exactly the caller's (N, ...)
+array, which the runtime can hand to the driver without copying it (`hlslc.run.gl`).  With
+more leaves they share one block at binding B in regions, as the outputs do, which keeps
+within the 8 storage blocks GL 4.3 guarantees a compute shader.  Regions start on 16-byte
+boundaries, so an output of 2 or 4 words per lane (a `float4`) is stored with one
+`uvec2`/`uvec4` store per lane through an aliased view of the buffer -- on llvmpipe that is
+measurably faster than four scalar stores.  `main` reads the
 words into the function's parameters, calls it and writes the return value, the
 `out`/`inout` parameters and, when the function may discard, a `discarded` word.  GLSL
 compute shaders cannot `discard`, so the pass pipeline lowers it to a flag and an early
@@ -42,11 +48,13 @@ from hlslc.ir import nodes as ir
 from hlslc.ir.types import (
     BOOL,
     Array,
+    Buffer,
     Matrix,
     ScalarKind,
     Struct,
     Type,
     array_base,
+    array_dims,
     scalar_of,
     value_shape,
 )
@@ -57,6 +65,9 @@ from hlslc.passes.reachable import reachable
 from hlslc.record import replace
 
 LOCAL_SIZE = 64
+# Input leaves that get a storage block each: with the output buffer's three views (uint,
+# uvec2, uvec4), 4 + 3 blocks stay within GL 4.3's minimum of 8 per compute shader.
+MAX_LEAF_BLOCKS = 4
 
 
 @dataclass
@@ -65,8 +76,9 @@ class Slot:
 
     key: str
     type: Type
-    offset: int  # in 32-bit words within a lane
+    offset: int  # in 32-bit words within a lane (of its region in a shared block)
     words: int
+    binding: int | None = None  # an input leaf's own storage block; None: in the shared one
 
     @property
     def kind(self) -> ScalarKind:
@@ -94,8 +106,19 @@ class LaneProgram:
         return (n + 3) & ~3
 
     def region(self, n: int, slot: Slot) -> tuple[int, int]:
-        """(first word, word count) of `slot`'s region for `n` lanes."""
+        """(first word, word count) of `slot`'s region for `n` lanes (in its own block, when
+        it has one, the region starts at word 0)."""
         return self.padded(n) * slot.offset, n * slot.words
+
+    @property
+    def leaf_blocks(self) -> bool:
+        """Whether each input leaf has its own storage block (`Slot.binding`)."""
+        return any(s.binding is not None for s in self.in_slots)
+
+    @property
+    def next_binding(self) -> int:
+        """The first storage-buffer binding the lane buffers leave free."""
+        return max([self.bindings[1]] + [s.binding or 0 for s in self.in_slots]) + 1
 
 
 def _words_per(kind: ScalarKind) -> int:
@@ -129,12 +152,29 @@ def emit_lane_program(module: ir.Module, sig: ir.Signature, inputs: list[tuple[s
     entry = next((f for f in module.functions if f.sig is module.entry), None)
     dead = unread_leaves(entry, [k for k, _ in inputs])
     in_slots, in_words = _plan([(k, t) for k, t in inputs if k not in dead])
+    # The module's own storage buffers (StructuredBuffer, ByteAddressBuffer: the GLSL writer
+    # numbers them from 0) come first; the lane buffers take the bindings after them.
+    base = _storage_count(module)
+    bindings = (base, base + 1)
+    if len(in_slots) <= MAX_LEAF_BLOCKS:
+        for i, slot in enumerate(in_slots):  # bindings[1] is the outputs'
+            slot.binding, slot.offset = (base if i == 0 else base + 1 + i), 0
     out_slots, out_words = _plan(out_leaves)
     program = LaneProgram(GlslShader("", "cs"), in_slots, out_slots, in_words, out_words, "",
-                          discards=discards)
+                          bindings=bindings, discards=discards)
     wrapper = _Wrapper(program, module.entry, (discard_key, flag) if discards else None, dead)
     program.shader = emit_glsl(module, main=wrapper.write_main, prepared=True)
     return program
+
+
+def _storage_count(module: ir.Module) -> int:
+    """Storage-buffer bindings the module's resources may take (every buffer resource and
+    array element counted: a typed Buffer that becomes a texture only leaves a gap)."""
+    total = 0
+    for r in getattr(module, "resources", ()):
+        if isinstance(array_base(r.var.type), Buffer):
+            total += math.prod(array_dims(r.var.type)) if isinstance(r.var.type, Array) else 1
+    return total
 
 
 class _Wrapper:
@@ -151,6 +191,12 @@ class _Wrapper:
         names = {n: namer.generated(n) for n in (
             "LaneInputs", "LaneOutputs", "LaneOutputs2", "LaneOutputs4", "in_words",
             "out_words", "out_words2", "out_words4", "lane_count", "lane", "quads", "ret")}
+        self.leaf_word = {}  # input slot key -> its own block's word array
+        for i, slot in enumerate(p.in_slots):
+            if slot.binding is not None:
+                names[f"LaneInputs{i}"] = namer.generated(f"LaneInputs{i}")
+                names[f"in_words{i}"] = self.leaf_word[slot.key] = \
+                    namer.generated(f"in_words{i}")
         p.names = names
         p.lane_count = names["lane_count"]
         self.w, self.inw = w, names["in_words"]
@@ -192,8 +238,13 @@ class _Wrapper:
             self._write(BOOL, key, w.global_name(var), out_of, lines)
         lines.append("}")
         w.declare(f"layout(local_size_x = {p.local_size}) in;")
-        w.declare(f"layout(std430, binding = {p.bindings[0]}) readonly buffer "
-                  f"{names['LaneInputs']} {{ uint {self.inw}[]; }};")
+        if p.leaf_blocks:
+            for i, slot in enumerate(p.in_slots):
+                w.declare(f"layout(std430, binding = {slot.binding}) readonly buffer "
+                          f"{names[f'LaneInputs{i}']} {{ uint {names[f'in_words{i}']}[]; }};")
+        else:
+            w.declare(f"layout(std430, binding = {p.bindings[0]}) readonly buffer "
+                      f"{names['LaneInputs']} {{ uint {self.inw}[]; }};")
         for width, (block, member) in ((1, ("LaneOutputs", "out_words")),
                                        (2, ("LaneOutputs2", "out_words2")),
                                        (4, ("LaneOutputs4", "out_words4"))):
@@ -255,7 +306,8 @@ class _Wrapper:
         return f"{g}({', '.join(comps)})"
 
     def _word_read(self, kind: ScalarKind, slot: Slot, j: int) -> str:
-        wd = f"{self.inw}[{self._address(slot, j)}]"
+        block = self.leaf_word.get(slot.key, self.inw)
+        wd = f"{block}[{self._address(slot, j)}]"
         if kind in (ScalarKind.FLOAT, ScalarKind.HALF):
             return f"uintBitsToFloat({wd})"
         if kind is ScalarKind.INT:
@@ -264,7 +316,7 @@ class _Wrapper:
             return wd
         if kind is ScalarKind.BOOL:
             return f"({wd} != 0u)"
-        return f"packDouble2x32(uvec2({wd}, {self.inw}[{self._address(slot, j + 1)}]))"
+        return f"packDouble2x32(uvec2({wd}, {block}[{self._address(slot, j + 1)}]))"
 
     def _numeric_write(self, t: Type, expr: str, slot: Slot, j: int, lines: list[str]) -> None:
         if isinstance(t, Array):

@@ -91,7 +91,9 @@ def emit_numpy(module: ir.Module, *, fp: str = "d3d") -> str:
     if fp not in ("d3d", "ieee"):
         raise ValueError(f"fp must be 'd3d' or 'ieee', not {fp!r}")
     from hlslc.passes.pipeline import prepare
+    from hlslc.passes.thread_groups import check_lanes
 
+    check_lanes(module, "the numpy backend")
     return _ModuleWriter(prepare(module, "numpy"), fp).write()
 
 
@@ -412,7 +414,12 @@ class _FunctionWriter(BatchWriter, ExprWriter, Record, frozen=False):
             if isinstance(target.base.type, Scalar):
                 return self._update(target.base, leaf, None)
             base = self.expr(target.base)
-            return self._update(target.base, f"rt.setc({base}, {target.components!r}, {leaf})",
+            # `x.c = v` on a local: the statement rebinds x, so its old value dies here unless
+            # something else holds it -- `setc_own` checks that and then writes in place.
+            own = isinstance(target.base, ir.Load) and target.base.var.kind is \
+                ir.VarKind.LOCAL and self.bmode is None
+            fn = "setc_own" if own else "setc"
+            return self._update(target.base, f"rt.{fn}({base}, {target.components!r}, {leaf})",
                                 None)
         if isinstance(target, ir.Index):
             base = self.expr(target.base)

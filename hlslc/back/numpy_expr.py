@@ -22,18 +22,22 @@ Invariants:
 
 from __future__ import annotations
 
+import math
+
 from hlslc.back.numpy_names import check_ident, key_literal
 from hlslc.back.numpy_uniform import cheap
 from hlslc.ir import nodes as ir
 from hlslc.ir.intrinsics import INTRINSICS, PRIMITIVES
 from hlslc.ir.types import (
     Array,
+    Buffer,
     Matrix,
     Scalar,
     ScalarKind,
     Struct,
     Vector,
     array_base,
+    is_resource,
     scalar_of,
     value_shape,
 )
@@ -51,11 +55,31 @@ NATIVE: dict[str, str] = {name: name for name in (
     "exp", "exp2", "floor", "isinf", "isnan", "length", "log", "log2", "max", "min", "mul",
     "normalize", "pow", "round", "sin", "sqrt", "tan", "transpose", "trunc",
     "raw_udiv", "raw_umod", "raw_shl", "raw_shr", "raw_ftoi", "raw_ftou", "raw_atan", "raw_atan2",
-    "bool_matrices")}
+    "raw_asuint", "raw_asfloat", "raw_asdouble", "raw_double_bits",
+    "bool_matrices",
+    # textures (hlslc.run.np_texture, the D3D11.3 sampling reference) and pixel-quad derivatives
+    "Sample", "SampleBias", "SampleLevel", "SampleGrad", "SampleCmp", "SampleCmpLevelZero",
+    "Gather", "GatherGreen", "GatherBlue", "GatherAlpha", "GatherCmp", "CalculateLevelOfDetail",
+    "CalculateLevelOfDetailUnclamped", "Load", "TextureSize", "TextureLevels", "BufferLength",
+    "ddx", "ddy", "ddx_coarse", "ddy_coarse", "ddx_fine", "ddy_fine")}
 
 _ELEMENTWISE = frozenset(
     name for name, d in {**INTRINSICS, **PRIMITIVES}.items()
     if d.params and all(p in ("T", "Tf") for p in d.params) and d.result in ("T", "B", "I"))
+
+
+def _exact_reciprocal(e: ir.Expr) -> float | None:
+    """1 / c for a float literal divisor c = +-2^k with |k| <= 14 (also splatted): x / c and
+    x * (1 / c) are then the same correctly rounded value for every x, subnormals, infinities
+    and NaN included, in float16 (whose normal range is 2^-14..2^15) as in float32/64."""
+    if isinstance(e, ir.Splat):
+        e = e.value
+    if not isinstance(e, ir.Literal) or not isinstance(e.value, float):
+        return None
+    m, k = math.frexp(abs(e.value))  # value = m * 2^k, 0.5 <= m < 1
+    if m != 0.5 or not -13 <= k <= 15:
+        return None
+    return 1.0 / e.value
 
 
 class ExprWriter:
@@ -64,7 +88,7 @@ class ExprWriter:
     # -- names --
 
     def _var_ref(self, v: ir.Var) -> str:
-        if v.kind in (ir.VarKind.UNIFORM, ir.VarKind.STATIC):
+        if v.kind in (ir.VarKind.UNIFORM, ir.VarKind.STATIC, ir.VarKind.RESOURCE):
             return f"g[{key_literal(v.name)}]"
         return self.name(v)
 
@@ -133,6 +157,10 @@ class ExprWriter:
     def e_Index(self, e: ir.Index) -> str:
         base = self.expr(e.base)
         t = e.base.type
+        if isinstance(t, Buffer):  # an element of a bound buffer (hlslc.run.np_texture)
+            return f"rt.buf_load({base}, {self.expr(e.index)})"
+        if is_resource(t):  # an element of an array of textures, samplers or buffers
+            return f"rt.res_at({base}, {self.expr(e.index)})"
         length = t.length if isinstance(t, Array) else t.size if isinstance(t, Vector) else \
             t.rows if isinstance(t, Matrix) else 1
         if isinstance(e.index, ir.Literal):
@@ -185,6 +213,9 @@ class ExprWriter:
         if op == "||":
             return f"({a} | {b})"
         if op == "/" and kind.is_float:
+            recip = _exact_reciprocal(e.rhs)
+            if recip is not None:  # x / 2^k is x * 2^-k, bit for bit, and a cheaper pass
+                return f"({a} * {self.mw.const(e.rhs.type, recip)})"
             return f"({a} / {b})"
         # Integer / and %, float % and shifts are D3D ops: passes.legalize expanded them.
         raise ValueError(f"binary operator {op!r} on {e.lhs.type} was not legalized")

@@ -5,12 +5,17 @@ Stage: benchmark (runs the GL runtime; changes nothing).  Two sections.
 **Evaluation** (`hlslc eval --backend gl`'s path): `hlslc.run.gl.load_function(PS)` over
 2^20 lanes, the whole call timed -- input checks, cbuffer packing, uploads, dispatch and
 readback into NumPy arrays.  The baseline runs SPIRV-Cross's GLSL of the same PS (glslang
-`-D -V` on the HLSL, `spirv-cross --version 430`) in a compute shader: its varyings become
-globals filled from one storage buffer per input, its `main` is called per lane and its
-colour written to an output buffer; per call it packs its cbuffers from SPIRV-Cross's
-reflection, writes the same float32 lane arrays into buffers made once, dispatches and reads
-the output back with a plain `read()`.  The two run interleaved; medians are reported, with
-the largest difference between their results as a check that both compute the same thing.
+`-D -V` on the HLSL, `spirv-cross --version 430`) in a compute shader of the same workgroup
+size: its varyings become globals filled from one storage buffer per input, its `main` is
+called per lane and its colour written to an output buffer.  It is driven as a competent
+moderngl user would: every buffer (inputs, output, uniform blocks) made once and reused; per
+call its cbuffers packed from SPIRV-Cross's reflection and written, the same float32 lane
+arrays written, one dispatch, and the output read into a fresh array with `read_into`.  The
+two run in rounds of one call each, in alternating order; wall time and this process's CPU
+time (llvmpipe's threads included, which other processes disturb less) are reported as
+medians and as the spread of the per-round ratios, with the largest difference between
+their results as a check that both compute the same thing, and each step of one call timed
+to glFinish as the anatomy of the difference.
 
 **Rendering**: Default.hlsl's PS with 3 directional lights shades a 1024x1024 full-screen
 pass.  Both fragment shaders get the same
@@ -27,6 +32,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import statistics
 import subprocess
 import tempfile
 import time
@@ -129,11 +135,13 @@ def _ours():
 _VARYING = re.compile(r"layout\(location = (\d+)\) in (float|vec[234]) (\w+);")
 
 
-def _baseline_compute(frag: str) -> tuple[str, list[tuple[str, int]]]:
-    """SPIRV-Cross's fragment shader as a compute shader; returns the source and, per input
-    buffer (bindings 3, 4, ...), the varying's GLSL name and component count."""
+def _baseline_compute(frag: str, local_size: int) -> tuple[str, list[tuple[str, int]]]:
+    """SPIRV-Cross's fragment shader as a compute shader of `local_size` invocations per
+    group (the size hlslc's own wrapper uses, so the two differ only in their bodies); returns
+    the source and, per input buffer (bindings 3, 4, ...), the varying's GLSL name and
+    component count."""
     inputs = []
-    decls = ["layout(local_size_x = 64) in;", "uniform uint lane_count;"]
+    decls = [f"layout(local_size_x = {local_size}) in;", "uniform uint lane_count;"]
     loads = []
     for k, (_loc, gtype, name) in enumerate(_VARYING.findall(frag)):
         n = 1 if gtype == "float" else int(gtype[-1])
@@ -154,65 +162,215 @@ def _baseline_compute(frag: str) -> tuple[str, list[tuple[str, int]]]:
     return "\n".join([first, *decls, rest, *main]) + "\n", inputs
 
 
+class _Baseline:
+    """SPIRV-Cross's PS in a compute shader, driven as a competent moderngl user would: its
+    buffers (inputs, output, one per uniform block) made once and reused, per call the
+    cbuffers packed from SPIRV-Cross's reflection and written, the lanes written, one
+    dispatch, and the output read into a fresh array (a result the caller may keep)."""
+
+    def __init__(self, ctx, frag: str, reflect: dict, n: int, local_size: int):
+        src, self.inputs = _baseline_compute(frag, local_size)
+        self.ctx, self.reflect, self.n, self.local_size = ctx, reflect, n, local_size
+        self.prog = ctx.compute_shader(src)
+        self.in_bufs = [ctx.buffer(reserve=n * c * 4) for _, c in self.inputs]
+        self.out_buf = ctx.buffer(reserve=n * 16)
+        self.ubos = [ctx.buffer(reserve=u["block_size"]) for u in reflect["ubos"]]
+        self.keys = [name.replace("_", ".", 1) for name, _ in self.inputs]  # pin_PosW -> pin.PosW
+
+    def __call__(self, x: dict, values: dict) -> np.ndarray:
+        for buf, ubo in zip(self.ubos, self.reflect["ubos"], strict=True):
+            buf.write(_pack_reflected(ubo, self.reflect["types"], values))
+            buf.bind_to_uniform_block(ubo["binding"])
+        for k, (buf, key) in enumerate(zip(self.in_bufs, self.keys, strict=True)):
+            buf.write(x[key])
+            buf.bind_to_storage_buffer(3 + k)
+        self.out_buf.bind_to_storage_buffer(2)
+        self.prog["lane_count"].value = self.n
+        self.prog.run(group_x=(self.n + self.local_size - 1) // self.local_size)
+        out = np.empty((self.n, 4), np.float32)
+        self.out_buf.read_into(out)
+        return out
+
+    def release(self) -> None:
+        for o in (*self.in_bufs, self.out_buf, *self.ubos, self.prog):
+            o.release()
+
+
+def _rounds(fns: dict, repeat: int, warmup: int) -> dict[str, dict[str, list[float]]]:
+    """Wall and CPU seconds (this process, llvmpipe's threads included) of each call, the
+    functions run in turn and in alternating order round by round, so that neither always
+    runs first and load on the shared machine hits both alike."""
+    names = list(fns)
+    for _ in range(warmup):
+        for f in fns.values():
+            f()
+    times = {name: {"wall": [], "cpu": []} for name in names}
+    for r in range(repeat):
+        for name in (names if r % 2 == 0 else names[::-1]):
+            w, c = time.perf_counter(), time.process_time()
+            fns[name]()
+            times[name]["cpu"].append(time.process_time() - c)
+            times[name]["wall"].append(time.perf_counter() - w)
+    return times
+
+
+def _phases(ev, base: _Baseline, x: dict, values: dict, repeat: int) -> dict[str, list[float]]:
+    """Medians (ms, wall) of each step of one call, each step timed to glFinish: where the
+    time goes.  Not the comparison (which has no glFinish in it), only its anatomy."""
+    from hlslc.run import contract
+    from hlslc.run.gl import bind_uniforms
+
+    ctx = ev.ctx
+    steps: dict[str, list[list[float]]] = {}
+
+    def timed(name: str, side: int, fn):
+        ctx.finish()
+        t = time.perf_counter()
+        out = fn()
+        ctx.finish()
+        steps.setdefault(name, [[], []])[side].append((time.perf_counter() - t) * 1e3)
+        return out
+
+    n = base.n
+    for _ in range(repeat):
+        arrays = timed("inputs checked", 0, lambda: contract.check_inputs(ev.signature, x))
+        timed("cbuffers packed and written", 0, lambda: bind_uniforms(
+            ctx, [ev.shader], values, ev.poison, pool=ev.pool))
+        pins: list[int] = []
+        timed("lanes uploaded", 0, lambda arrays=arrays, pins=pins: ev._upload(arrays, n, pins))
+        raw = ev._bind_outputs(n, pins)
+        timed("dispatch", 0, lambda: ev._dispatch(n))
+
+        def read(raw=raw, pins=pins):
+            ev._read(raw)
+            if pins:
+                ctx.finish()
+                ev._pinner.release(pins)
+            return ev._results(n, raw)
+
+        timed("outputs read back", 0, read)
+
+        def ubos():
+            for buf, ubo in zip(base.ubos, base.reflect["ubos"], strict=True):
+                buf.write(_pack_reflected(ubo, base.reflect["types"], values))
+                buf.bind_to_uniform_block(ubo["binding"])
+
+        def upload():
+            for k, (buf, key) in enumerate(zip(base.in_bufs, base.keys, strict=True)):
+                buf.write(x[key])
+                buf.bind_to_storage_buffer(3 + k)
+
+        def dispatch():
+            base.out_buf.bind_to_storage_buffer(2)
+            base.prog["lane_count"].value = n
+            base.prog.run(group_x=(n + base.local_size - 1) // base.local_size)
+
+        def read():
+            out = np.empty((n, 4), np.float32)
+            base.out_buf.read_into(out)
+
+        steps.setdefault("inputs checked", [[], []])[1].append(0.0)
+        timed("cbuffers packed and written", 1, ubos)
+        timed("lanes uploaded", 1, upload)
+        timed("dispatch", 1, dispatch)
+        timed("outputs read back", 1, read)
+    return {k: [statistics.median(v[0]), statistics.median(v[1])] for k, v in steps.items()}
+
+
 def run_eval(quick: bool) -> str:
+    from hlslc.back.glsl_compute import LOCAL_SIZE
     from hlslc.bench import header
     from hlslc.bench.numpy_bench import compile_ps, lanes, scene
-    from hlslc.bench.timing import interleaved_medians
-    from hlslc.run.gl import get_context, load_function
+    from hlslc.run.gl import Evaluator, get_context, load_function, pinner
 
     n = 1 << 20
-    repeat = 5 if quick else 15
+    repeat = 11 if quick else 41
     ctx = get_context()
     values = scene(3, 0, 0)
     x = lanes(n)
-    ev = load_function(compile_ps((3, 0, 0)), "PS")
+    module = compile_ps((3, 0, 0))
+    ev = load_function(module, "PS")
+    copying = Evaluator(module, "PS", pinned=False)
+    pinned = pinner(ctx) is not None
     with tempfile.TemporaryDirectory() as tmp:
         frag, reflect, _ = _spirv_cross_ps(tmp)
-    src, inputs = _baseline_compute(frag)
-    prog = ctx.compute_shader(src)
-    in_bufs = [ctx.buffer(reserve=n * c * 4) for _, c in inputs]
-    out_buf = ctx.buffer(reserve=n * 16)
-    keys = [name.replace("_", ".", 1) for name, _ in inputs]  # pin_PosW -> pin.PosW
+    base = _Baseline(ctx, frag, reflect, n, ev.lanes.local_size)
     got: dict[str, np.ndarray] = {}
-
-    def baseline():
-        ubos = _bind_reflected(ctx, reflect, values)
-        for k, (buf, key) in enumerate(zip(in_bufs, keys, strict=True)):
-            buf.write(x[key])
-            buf.bind_to_storage_buffer(3 + k)
-        out_buf.bind_to_storage_buffer(2)
-        prog["lane_count"].value = n
-        prog.run(group_x=(n + 63) // 64)
-        got["baseline"] = np.frombuffer(out_buf.read(), np.float32).reshape(n, 4)
-        for b in ubos:
-            b.release()
 
     def ours():
         got["hlslc"] = ev(x, values)["return"]
 
-    med = interleaved_medians({"hlslc": ours, "baseline": baseline}, repeat, warmup=2)
-    diff = float(np.max(np.abs(got["hlslc"] - got["baseline"])))
-    for o in (*in_bufs, out_buf, prog):
-        o.release()
+    def ours_copying():
+        got["copy"] = copying(x, values)["return"]
+
+    def baseline():
+        got["baseline"] = base(x, values)
+
+    fns = {"hlslc": ours, "baseline": baseline}
+    if pinned:
+        fns["copy"] = ours_copying
+    t = _rounds(fns, repeat, warmup=3)
+    diff = max(float(np.max(np.abs(got[k] - got["baseline"]))) for k in fns)
+    phases = _phases(ev, base, x, values, 5 if quick else 9)
+    base.release()
+    med = {k: {c: statistics.median(v[c]) for c in ("wall", "cpu")} for k, v in t.items()}
+
+    def spread(c: str, who: str = "hlslc") -> str:
+        r = sorted(a / b for a, b in zip(t[who][c], t["baseline"][c], strict=True))
+        q1, q3 = r[len(r) // 4], r[(3 * len(r)) // 4]
+        return (f"{statistics.median(r):.3f}x (middle half {q1:.3f}-{q3:.3f}, "
+                f"all {r[0]:.3f}-{r[-1]:.3f})")
+
+    ratio = {c: med["hlslc"][c] / med["baseline"][c] for c in ("wall", "cpu")}
+    met = "met" if ratio["wall"] <= 1.0 and ratio["cpu"] <= 1.0 else "MISSES"
     renderer = ctx.info.get("GL_RENDERER", "?")
-    ratio = med["hlslc"] / med["baseline"]
-    return "\n".join([
+    lines = [
         header("GL evaluation: `load_function` vs SPIRV-Cross's GLSL in a compute shader"),
         f"Default.hlsl PS, 3 directional lights, 2^20 lanes (float32) on `{renderer}` "
-        f"(GL {ctx.info.get('GL_VERSION', '?')}); median of {repeat} calls each, "
-        "interleaved, after 2 warm-up calls.  Both include uploads and readback.",
+        f"(GL {ctx.info.get('GL_VERSION', '?')}); {repeat} rounds after 3 warm-up rounds, each "
+        "round one call of each, in alternating order.  Both include uploads and readback; "
+        f"both dispatch groups of {LOCAL_SIZE} invocations, reuse their buffers and read the "
+        "output into a fresh array.  *wall*: elapsed time of the call; *CPU*: CPU time of this "
+        "process over the call, llvmpipe's worker threads included (other processes on the "
+        "shared machine disturb it far less than wall time).",
         "",
-        "| evaluator | one call (median) |",
-        "|---|---|",
+        "| evaluator | wall (median) | CPU (median) |",
+        "|---|---|---|",
         f"| hlslc `load_function(PS)` (`hlslc eval --backend gl`) | "
-        f"{med['hlslc'] * 1e3:.1f} ms |",
+        f"{med['hlslc']['wall'] * 1e3:.1f} ms | {med['hlslc']['cpu'] * 1e3:.1f} ms |",
+        *([f"| hlslc, copy path (`Evaluator(..., pinned=False)`, as on a driver without "
+           f"GL_AMD_pinned_memory) | {med['copy']['wall'] * 1e3:.1f} ms | "
+           f"{med['copy']['cpu'] * 1e3:.1f} ms |"] if pinned else []),
         f"| SPIRV-Cross GLSL in a compute shader, plain write + read | "
-        f"{med['baseline'] * 1e3:.1f} ms |",
+        f"{med['baseline']['wall'] * 1e3:.1f} ms | {med['baseline']['cpu'] * 1e3:.1f} ms |",
         "",
-        f"hlslc / baseline: **{ratio:.2f}x** (target: at most 1.0x).  Largest difference "
-        f"between the two results: {diff:.2e}.",
+        f"hlslc / baseline, ratio of the medians: **{ratio['wall']:.3f}x** wall, "
+        f"**{ratio['cpu']:.3f}x** CPU (target: at most 1.0x; {met}).  Per-round ratios: wall "
+        f"{spread('wall')}; CPU {spread('cpu')}."
+        + (f"  The copy path / baseline: {med['copy']['wall'] / med['baseline']['wall']:.3f}x "
+           f"wall, {med['copy']['cpu'] / med['baseline']['cpu']:.3f}x CPU (per round: wall "
+           f"{spread('wall', 'copy')}; CPU {spread('cpu', 'copy')})." if pinned else "")
+        + f"  Largest difference between any two results: {diff:.2e}.",
         "",
-    ])
+        ("With GL_AMD_pinned_memory (this driver has it) hlslc hands the caller's input "
+         "arrays and a fresh result array to the driver as the storage buffers themselves, so "
+         "a call copies nothing either way; the baseline, as moderngl offers, writes and reads "
+         "its buffers." if pinned else "This driver has no GL_AMD_pinned_memory: hlslc copies "
+         "each input leaf into a pooled buffer and reads the output back, as the baseline "
+         "does."),
+        "",
+        "Where one call's time goes (each step timed to glFinish, medians in ms, wall):",
+        "",
+        "| step | hlslc | baseline |",
+        "|---|---|---|",
+        *[f"| {k} | {v[0]:.2f} | {v[1]:.2f} |" for k, v in phases.items()],
+        "",
+        "The dispatch differs by what the two shaders compute: hlslc's `pow` follows D3D's "
+        "value for every x (x = 0 and x < 0 by cases, so that no driver's pow can change it), "
+        "SPIRV-Cross calls GLSL's `pow`, which GLSL leaves undefined for x <= 0.",
+        "",
+    ]
+    return "\n".join(lines)
 
 
 def run(quick: bool) -> str:

@@ -15,6 +15,7 @@ in a fresh process via VmHWM.
 from __future__ import annotations
 
 import os
+import statistics
 import subprocess
 import sys
 import time
@@ -22,7 +23,6 @@ import time
 import numpy as np
 
 from hlslc.bench import REPO_ROOT, as_uploaded, header
-from hlslc.bench.timing import interleaved_medians
 
 SHADER = os.path.join(REPO_ROOT, "reference", "Default.hlsl")
 TARGET = 1.25  # issue 10: emitted NumPy within 1.25x of the hand-optimized baseline
@@ -347,8 +347,20 @@ def _time_set(counts, n, dtype, repeat) -> dict:
     fns = {name: (lambda ev=ev: ev(inputs, u)) for name, ev in evs.items()}
     fns.update({name: (lambda fn=fn: fn(pos, nrm, u, counts, dtype)) for name, fn in HAND.items()})
     # CPU time, not wall time: the machine is shared, and the evaluation is single-threaded
-    # NumPy, so its CPU time is its cost whatever else runs.
-    med = interleaved_medians(fns, repeat, clock=time.process_time)
+    # NumPy, so its CPU time is its cost whatever else runs.  Rounds alternate the order.
+    for f in fns.values():
+        f()
+    times: dict[str, list[float]] = {name: [] for name in fns}
+    names = list(fns)
+    for r in range(repeat):
+        for name in (names if r % 2 == 0 else names[::-1]):
+            t0 = time.process_time()
+            fns[name]()
+            times[name].append(time.process_time() - t0)
+    med = {name: statistics.median(ts) for name, ts in times.items()}
+    # Per round: emitted / the faster hand of that round, for the spread of the ratio.
+    med["rounds"] = sorted(e / min(times[h][i] for h in HAND)
+                           for i, e in enumerate(times["emitted"]))
     got = evs["emitted"](inputs, u)["return"].astype(np.float64)
     ref = hand_ps(pos, nrm, u, counts, np.float64)
     with np.errstate(all="ignore"):
@@ -375,11 +387,12 @@ def peak_memory_subprocess(n: int, counts=(3, 0, 0)) -> float:
 
 def run(quick: bool = False) -> str:
     n = 1 << (18 if quick else 20)
-    repeat = 3 if quick else 7
+    repeat = 3 if quick else 9
     hands = list(HAND)
     lines = [header("NumPy backend vs hand-optimized NumPy (reference PS)"), "",
-             f"{n} lanes of reference/Default.hlsl `PS`, median of {repeat} interleaved runs of "
-             "the four versions; CPU ns per lane (the machine is shared).  Baselines: "
+             f"{n} lanes of reference/Default.hlsl `PS`, median of {repeat} interleaved rounds "
+             "of the four versions (alternating order); CPU ns per lane (the machine is "
+             "shared).  Baselines: "
              "`hand_ps` (per light) and `hand_ps_lights_axis` in hlslc/bench/numpy_bench.py; "
              "the ratio is emitted / the faster baseline (issue 10's target: at most "
              f"{TARGET:.2f}).  The emitted code is timed through `hlslc.run.np.Evaluator` as "
@@ -387,8 +400,9 @@ def run(quick: bool = False) -> str:
              "flushed (d3d float32), uniforms converted, outputs stored -- from the same "
              "float32 (N, 3) inputs the hand versions read.", "",
              "| lights | dtype | emitted | emitted, loops as an axis | hand, per light | "
-             "hand, lights as an axis | ratio | target | max rel diff |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "hand, lights as an axis | ratio | per round: middle half (all) | target | "
+             "max rel diff |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for label, counts in LIGHT_SETS.items():
         for dtype in ("float32", "float64"):
             med = _time_set(counts, n, dtype, repeat)
@@ -398,12 +412,16 @@ def run(quick: bool = False) -> str:
                 return f"{t * 1e9 / n:.1f}"
 
             ratio = med["emitted"] / best
+            rr = med["rounds"]
+            spread = (f"{rr[len(rr) // 4]:.2f}-{rr[(3 * len(rr)) // 4]:.2f} "
+                      f"({rr[0]:.2f}-{rr[-1]:.2f})")
             lines.append(f"| {label} | {dtype} | {ns(med['emitted'])} | {ns(med['axis'])} | "
                          f"{ns(med[hands[0]])} | {ns(med[hands[1]])} | "
-                         f"{ratio:.3f} | {'met' if ratio <= TARGET else 'MISSES'} | "
+                         f"{ratio:.3f} | {spread} | {'met' if ratio <= TARGET else 'MISSES'} | "
                          f"{med['rel']:.2e} |")
-    lines += ["", "max rel diff: the emitted code's result against the float64 hand version.",
-              ""]
+    lines += ["", "ratio: the emitted median / the faster baseline's median; per round: the "
+              "emitted time / the faster baseline's time in the same round.  max rel diff: the "
+              "emitted code's result against the float64 hand version.", ""]
     big = 1 << (20 if quick else 24)
     for counts in ((3, 0, 0), (3, 7, 6)):
         mib = peak_memory_subprocess(big, counts)

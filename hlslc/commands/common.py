@@ -13,7 +13,7 @@ from __future__ import annotations
 import os
 import sys
 
-from hlslc.compiler import Options, stage_of_profile
+from hlslc.compiler import Options, stage_of_profile, unsupported_stage
 
 
 class UsageError(Exception):
@@ -39,8 +39,10 @@ def options_from_args(args) -> Options:
         defines[name] = value if eq else None
     profile = getattr(args, "profile", None)
     if profile is not None and stage_of_profile(profile) is None:
+        if unsupported_stage(profile):
+            raise UsageError(unsupported_stage(profile))
         raise UsageError(f"-T {profile}: unknown profile (expected vs_5_0, ps_5_0, cs_5_0, "
-                         "with _5_1 or _6_0.._6_8 also accepted)")
+                         "with _4_0, _4_1, _5_1 or _6_0.._6_8 also accepted)")
     return Options(
         defines=defines,
         undefines=list(args.undefines),
@@ -55,6 +57,8 @@ def options_from_args(args) -> Options:
 def fast_from_args(args) -> tuple[str, ...]:
     """The `--fast=NAMES` rewrites asked for (`hlslc.passes.fast`), checked: an unknown name
     is a usage error."""
+    if getattr(args, "fast", None) is None:
+        return ()  # (without importing the passes: a cache hit needs none of them)
     from hlslc.passes.fast import parse_names
 
     try:

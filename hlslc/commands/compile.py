@@ -3,10 +3,15 @@
 Stage: commands.  Compiles FILE through `hlslc.compiler`, prints its warnings, and writes what
 the `--target` writer makes of the module to `-o` (stdout by default).  Invariants: a target
 other than `ir` needs `-E` and `-T`, which go together; `-o` never names a file the
-compilation read (`common.write_output`); only the chosen target's writer is imported.
+compilation read (`common.write_output`); only the chosen target's writer is imported.  When
+the process runs its own command line (`cli.main()`), a compile of unchanged inputs is read
+from the on-disk cache (`compile_cache`: the preprocessor always runs, the rest is keyed on its
+result); the warnings and the output are exactly a cold run's.
 """
 
 from __future__ import annotations
+
+import sys
 
 from hlslc.commands.common import (
     UsageError,
@@ -25,7 +30,9 @@ TARGETS = {
 
 
 def cmd_compile(args) -> int:
-    from hlslc.compiler import compile_file
+    from hlslc.compiler import compile_preprocessed, preprocess_source
+    from hlslc.diagnostics import Diagnostics
+    from hlslc.source import read_source
 
     options = options_from_args(args)
     fast = fast_from_args(args)
@@ -33,8 +40,24 @@ def cmd_compile(args) -> int:
         raise UsageError(f"--target {args.target} needs an entry point (-E) and profile (-T)")
     if (options.entry is None) != (options.profile is None):
         raise UsageError("-E and -T go together")
-    compiled = compile_file(args.file, options)
-    compiled.diagnostics.print()
+    diags = Diagnostics()
+    source = read_source(args.file, diags)
+    pre = preprocess_source(source, options, diags)
+    cache = digest = None
+    if getattr(args, "use_cache", False):
+        from hlslc.commands import compile_cache as cache
+
+        if cache.enabled(args):
+            digest = cache.key(args, pre)
+            hit = cache.load(digest) if digest is not None else None
+            if hit is not None:
+                text, warnings, _ = hit
+                sys.stderr.write(warnings)
+                write_output(args.output, text, (source.path, *pre.includes))
+                return 0
+    compiled = compile_preprocessed(source, pre, options, diags)
+    warnings = "".join(d.render() + "\n" for d in compiled.diagnostics.items)
+    sys.stderr.write(warnings)
     module = compiled.module
     if fast or getattr(args, "stable", False):
         from hlslc.passes.pipeline import user_rewrites
@@ -42,4 +65,6 @@ def cmd_compile(args) -> int:
         module = user_rewrites(module, stable=getattr(args, "stable", False), fast=fast)
     text = resolve(TARGETS[args.target])(module, args)
     write_output(args.output, text, compiled.sources)
+    if digest is not None:
+        cache.store(digest, text, warnings, compiled.sources)
     return 0

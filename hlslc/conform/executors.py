@@ -4,7 +4,8 @@ Stage: conformance (running).  An executor id names one way of running HLSL:
 
 * `numpy-float16`, `numpy-float32`, `numpy-float64` -- our NumPy backend
   (`hlslc.run.np.load_function`) in that dtype and the case's fp mode;
-* `gl` -- our GLSL on the OpenGL driver (`hlslc.run.gl.load_function`, float32);
+* `gl` -- our GLSL on the OpenGL driver (`hlslc.run.gl.load_function`, float32), the
+  cbuffers' padding filled with the case's `poison` byte (0xCD by default);
 * `glslang` -- the witness: the same HLSL through glslangValidator's HLSL front end and
   SPIRV-Cross, on the same GL context (`hlslc.conform.witness`).  It shares none of our
   front end or backends, so it can see bugs on which our two backends agree.
@@ -95,7 +96,9 @@ def prepare(case, executor_id: str, function: str | None = None, suffix: str = "
     `executor_id`; `suffix` is HLSL appended to the source (generated readers).  Compiled once
     per process."""
     name = function or case.function
-    key = _source_key(case, suffix) + (name, executor_id, case.fp, case.stable, case.fast)
+    poison = int(case.extra.get("poison", 0xCD))
+    key = _source_key(case, suffix) + (name, executor_id, case.fp, case.stable, case.fast,
+                                       poison)
     run = _PREPARED.get(key)
     if run is not None:
         return run
@@ -109,7 +112,7 @@ def prepare(case, executor_id: str, function: str | None = None, suffix: str = "
 
         try:
             run = load_function(compile_case(case, suffix), name, stable=case.stable,
-                                fast=case.fast)
+                                fast=case.fast, poison=poison)
         except GLUnavailable as exc:
             raise ExecutorUnavailable(str(exc)) from None
     elif executor_id == "glslang":
@@ -122,5 +125,9 @@ def prepare(case, executor_id: str, function: str | None = None, suffix: str = "
                            signature(case, name, suffix))
     else:
         raise ValueError(f"unknown executor '{executor_id}' (known: {', '.join(ALL_IDS)})")
+    if "textures" in case.extra or "samplers" in case.extra:
+        from hlslc.conform.textures import with_resources
+
+        run = with_resources(run, case, compile_case(case, suffix))
     _PREPARED[key] = run
     return run

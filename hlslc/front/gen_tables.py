@@ -250,6 +250,15 @@ def main(argv: list[str] | None = None) -> int:
     if text != current:
         OUTPUT_PATH.write_text(text, encoding="utf-8")
         print(f"wrote {OUTPUT_PATH}")
+    # The lexer's master pattern is among the precompiled start-up regexes: refresh them too
+    # (a separate process: the command line's module sits above the front end).
+    import subprocess
+
+    done = subprocess.run([sys.executable, "-m", "hlslc.commands.regexes"],
+                          capture_output=True, text=True)
+    print(done.stdout.strip() if done.returncode == 0 else
+          "could not refresh hlslc/commands/_regexes.py (run python -m hlslc.commands.regexes "
+          f"once the tree compiles again):\n{done.stderr.strip()[-800:]}")
     return 0
 
 

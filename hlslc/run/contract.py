@@ -24,6 +24,7 @@ the outputs held, NumPy keeps computing the lane under a mask); compare them onl
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 
@@ -150,6 +151,38 @@ def check_inputs(sig: ir.Signature, inputs: Mapping[str, object]) -> dict[str, n
 def _integral(a: np.ndarray) -> bool:
     with np.errstate(invalid="ignore"):
         return bool(np.all(np.isfinite(a)) and np.all(a == np.trunc(a)))
+
+
+def uniform_fingerprint(value) -> Any:
+    """An exact, comparable image of uniform values (dicts, lists and array-likes, nested):
+    equal fingerprints mean equal values bit for bit, so both runtimes may reuse what they
+    made of the last values (GL: the packed cbuffer; NumPy: the converted uniforms).  None
+    when a leaf is not a plain numeric array (the caller then converts as usual, and the
+    converter reports what is wrong)."""
+    if isinstance(value, Mapping):
+        items = []
+        for k, v in value.items():
+            fp = uniform_fingerprint(v)
+            if fp is None:
+                return None
+            items.append((k, fp))
+        return ("{", tuple(items))
+    if isinstance(value, (list, tuple)) and value and isinstance(value[0], Mapping):
+        parts = []
+        for v in value:
+            fp = uniform_fingerprint(v)
+            if fp is None:
+                return None
+            parts.append(fp)
+        return ("[", tuple(parts))
+    try:
+        a = np.asarray(value)
+    except Exception:  # noqa: BLE001 -- anything the packer will refuse with its own error
+        return None
+    if a.dtype.kind not in "biuf":
+        return None
+    # The bits, not the values: -0.0 and 0.0 (or two NaNs) pack differently.
+    return (a.dtype.str, a.shape, a.tobytes())
 
 
 def format_timing(lanes: int, seconds: float) -> str:

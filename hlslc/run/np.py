@@ -21,6 +21,7 @@ every input chunk that reaches the function, of the uniforms and of every output
 
 from __future__ import annotations
 
+import os
 from collections import OrderedDict
 from collections.abc import Mapping
 from typing import Any
@@ -34,22 +35,57 @@ from hlslc.ir.types import Array, Struct, Type, array_base
 from hlslc.passes.dce import unread_leaves
 from hlslc.passes.discard import may_discard
 from hlslc.run import contract
-from hlslc.run.np_rt import FLOAT_DTYPES, Runtime
+from hlslc.run.np_rt import Runtime
+from hlslc.run.np_texture import bind_resources
 from hlslc.values import normalize_values
 
-# Bytes of one lanes row per chunk: Python and NumPy call overhead per chunk against cache size.
-# Measured on the reference PS, 2^20 lanes, CPU ns/lane (docs/numpy.md): float32 chunks of
-# 8192, 16384, 32768, 65536 lanes gave 123, 107, 108, 98 (3 dir) and 835, 699, 563, 568 (16
-# lights); float64 chunks of 16384 and 32768 gave 157, 151 (3 dir), 634, 694 (9 lights) and
-# 1137, 1176 (16 lights).  So 128 KiB: 32768 float32 lanes, 16384 float64 ones.
-CHUNK_BYTES = 128 * 1024
+# Lanes per chunk: Python and NumPy call overhead per chunk (about 1 ms for the reference PS
+# with 9 lights) against cache size.  Measured on the reference PS, 2^20 lanes, CPU ns/lane
+# (docs/numpy.md): float32 chunks of 8192, 16384, 32768, 65536 lanes gave 123, 107, 108, 98
+# (3 dir) and 835, 699, 563, 568 (16 lights); float64 chunks of 4096, 8192, 16384, 32768, 65536
+# gave 234, 180, 153, 145, 146 (3 dir), 848, 640, 610, 588, 609 (9 lights) and 1372, 1096,
+# 957, 896, 896 (16 lights).  So 32768 lanes for every dtype: a float64 row is 256 KiB, and
+# the per-chunk overhead, not the cache, decides.
+CHUNK_LANES = 32768
 
 
 def default_chunk(dtype: str) -> int:
-    """Lanes per chunk for an evaluation dtype (float16 computes through float32; a dtype that
-    is not one of `FLOAT_DTYPES` gets any chunk, `Runtime` refuses it with its own message)."""
-    size = np.dtype(FLOAT_DTYPES[dtype]).itemsize if dtype in FLOAT_DTYPES else 4
-    return CHUNK_BYTES // max(size, 4)
+    """Lanes per chunk for an evaluation dtype (the same for each; see CHUNK_LANES)."""
+    return CHUNK_LANES
+
+# glibc's malloc serves requests of 128 KiB and up (a 32768-lane float32 row) with mmap until a
+# free raises its threshold, and returns heap tops above 128 KiB to the system: a kernel's
+# temporaries were then mapped, faulted in and unmapped chunk after chunk, 20-25% of its time
+# depending on what ran before it in the process.  Fixed thresholds above a chunk's largest
+# temporary (a float4 at float64 is 1 MiB, a float4x4 4 MiB) keep them on the heap.  Set
+# once, when the first evaluator is made; HLSLC_MALLOC_TUNE=0 leaves the process's malloc be.
+MMAP_THRESHOLD = 8 << 20
+TRIM_THRESHOLD = 32 << 20
+_MALLOC_TUNED: bool | None = None  # None: not tried yet
+
+
+def tune_malloc() -> bool:
+    """Raise glibc's mmap and trim thresholds for this process (see above); False where the
+    C library is not glibc, the tuning is turned off, or it failed."""
+    global _MALLOC_TUNED
+    if _MALLOC_TUNED is not None:
+        return _MALLOC_TUNED
+    _MALLOC_TUNED = False  # tried once, whatever happens
+    if os.environ.get("HLSLC_MALLOC_TUNE", "1") == "0":
+        return False
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None)
+        if not hasattr(libc, "gnu_get_libc_version") or not hasattr(libc, "mallopt"):
+            return False
+        m_trim_threshold, m_mmap_threshold = -1, -3  # glibc's malloc.h
+        _MALLOC_TUNED = bool(libc.mallopt(m_mmap_threshold, MMAP_THRESHOLD)) and \
+            bool(libc.mallopt(m_trim_threshold, TRIM_THRESHOLD))
+    except (OSError, AttributeError):
+        pass
+    return _MALLOC_TUNED
+
 
 _SOURCE_CACHE: OrderedDict[tuple[int, str], tuple[ir.Module, str]] = OrderedDict()
 _CODE_CACHE: OrderedDict[str, Any] = OrderedDict()
@@ -88,6 +124,7 @@ class Evaluator:
 
     def __init__(self, module: ir.Module, fn: ir.Function, *, dtype: str = "float32",
                  fp: str = "d3d", chunk: int | None = None) -> None:
+        tune_malloc()
         chunk = default_chunk(dtype) if chunk is None else chunk
         if chunk < 1:
             raise ValueError("chunk must be positive")
@@ -102,6 +139,7 @@ class Evaluator:
         self._fn = ns[func_name(fn.sig.name, fn.sig.overload)]
         self._init_globals = ns["init_globals"]
         self._members = [(v.name, v.type) for v in module.uniforms()]
+        self._last_uniforms: tuple[Any, dict[str, Any]] | None = None
         self._discard = may_discard(module, fn.sig)
         if self._discard:
             contract.check_discard_key(fn.sig)
@@ -129,9 +167,21 @@ class Evaluator:
             {"bool": np.bool_, "int": np.int32, "uint": np.uint32}[kind.value])
 
     def _uniforms(self, uniforms: Mapping[str, Any]) -> dict[str, Any]:
-        """The uniforms in the runtime's lane-invariant form, by member name.  Float members
-        are flushed (d3d at float32) with one denormal test over all of them: a hundred
-        tiny arrays tested one by one cost more than the rest of the conversion."""
+        """The uniforms in the runtime's lane-invariant form, by member name, reused while
+        the values are bit for bit those of the last call (`contract.uniform_fingerprint`:
+        about 0.1 ms, against 2 ms to convert Default.hlsl's cbuffers again; the converted
+        arrays are never changed in place, by emitted code or here)."""
+        fp = contract.uniform_fingerprint(uniforms)
+        if fp is not None and self._last_uniforms is not None and self._last_uniforms[0] == fp:
+            return dict(self._last_uniforms[1])
+        out = self._convert_uniforms(uniforms)
+        self._last_uniforms = None if fp is None else (fp, dict(out))
+        return out
+
+    def _convert_uniforms(self, uniforms: Mapping[str, Any]) -> dict[str, Any]:
+        """Float members are flushed (d3d at float32) with one denormal test over all of
+        them: a hundred tiny arrays tested one by one cost more than the rest of the
+        conversion."""
         values = normalize_values(self._members, uniforms, partial=True)
         floats: list[np.ndarray] = []
         out = {name: self._uniform(values[name], t, floats) for name, t in self._members}
@@ -197,11 +247,20 @@ class Evaluator:
     # -- the call --
 
     def __call__(self, inputs: Mapping[str, Any] | None = None,
-                 uniforms: Mapping[str, Any] | None = None) -> dict[str, np.ndarray]:
+                 uniforms: Mapping[str, Any] | None = None, *,
+                 resources: Mapping[str, Any] | None = None,
+                 quads: bool = False) -> dict[str, np.ndarray]:
+        """`resources`: {HLSL name: hlslc.texture Texture / SamplerDesc (lists for arrays)};
+        `quads`: the lanes are 2x2 pixel quads in quad-major order (hlslc.run.np_texture),
+        which derivatives and Sample's implicit LOD need."""
         sig = self.signature
         arrays = contract.check_inputs(sig, inputs or {})
         n = contract.lane_count(arrays, sig)
         g0 = self._uniforms(uniforms or {})
+        g0.update(bind_resources(self.module, resources))
+        self.rt.quads = bool(quads)
+        if quads and (n % 4 or self.chunk % 4):
+            raise ValueError(f"quads=True needs a multiple of 4 lanes, not {n}")
         g0["#n"] = 1
         g0["#discard"] = None
         g0["#u"] = self.rt.cache()  # lane-invariant values, computed once per call

@@ -26,8 +26,11 @@ flush is what keeps `np.power` off its ~60 ns/element underflow path.  `pow` fol
 from __future__ import annotations
 
 import math
+import sys
 
 import numpy as np
+
+from hlslc.run.np_texture import BufferMethods, TextureMethods
 
 FLOAT_DTYPES = {"float16": np.float16, "float32": np.float32, "float64": np.float64}
 FP_MODES = ("d3d", "ieee")
@@ -51,7 +54,7 @@ class LoopLimitError(RuntimeError):
         self.loop = loop
 
 
-class Runtime:
+class Runtime(TextureMethods, BufferMethods):
     """The `rt` object of one emitted module: intrinsics and helpers for one dtype and mode."""
 
     def __init__(self, dtype: str = "float32", fp: str = "d3d") -> None:
@@ -70,12 +73,10 @@ class Runtime:
         self._one = self.F.type(1)
         self._zero = self.F.type(0)
         self._bounds_cache: dict = {}
+        self._exponents: dict[int, tuple[np.ndarray, bool]] = {}
         self._kinds = {"f": self.F, "i": np.dtype(np.int32), "u": np.dtype(np.uint32),
                        "b": np.dtype(np.bool_)}
-        if self.d3d:
-            self.max, self.min = np.fmax, np.fmin
-        else:
-            self.max, self.min = np.maximum, np.minimum
+        self._max, self._min = (np.fmax, np.fmin) if self.d3d else (np.maximum, np.minimum)
 
     # --- constants, shapes, conversions -------------------------------------------------------
 
@@ -208,6 +209,10 @@ class Runtime:
         np.negative(mb, out=mb)  # 0 or all ones
         av = a.view(bits)
         bv = b.view(bits)
+        if b.shape[-1] == 1 and b.size <= 64 and not bv.any():
+            # b is a lane-invariant zero (a function's `return 0` in the lanes that left
+            # early, the zero a light contributes beyond its range): one pass, not three.
+            return np.bitwise_and(av, mb).view(a.dtype)
         r = np.bitwise_and(np.bitwise_xor(av, bv), mb)
         r ^= bv
         return r.view(a.dtype)
@@ -359,6 +364,24 @@ class Runtime:
             return self._assign_rows(a, comps, v)
         return self._assign_rows(a, comps, v, many=True)
 
+    def setc_own(self, a, comps: tuple[int, ...], v):
+        """`setc` for `x.c = v` where the statement rebinds the local x: when x is the only
+        holder of its array (the caller's variable: one reference more than a temporary has,
+        `_scratch`), the old value dies with the statement, so the components are written in
+        place; otherwise, or when v would widen the array, a new array as `setc` makes."""
+        if sys.getrefcount(a) == _TEMP_REFS + 1 and type(a) is np.ndarray and a.base is None \
+                and a.flags.writeable and a.flags.c_contiguous:
+            v = np.asarray(v)
+            rows = a[comps[0]] if len(comps) == 1 else a[list(comps)]
+            if np.broadcast_shapes(rows.shape, v.shape) == rows.shape and \
+                    np.can_cast(v.dtype, a.dtype, "same_kind"):
+                if len(comps) == 1:
+                    a[comps[0]] = v
+                else:
+                    a[list(comps)] = v
+                return a
+        return self.setc(a, comps, v)
+
     @staticmethod
     def _assign_rows(a, rows, v, many=False):
         a = np.asarray(a)
@@ -418,6 +441,26 @@ class Runtime:
     raw_atan = staticmethod(np.arctan)
     raw_atan2 = staticmethod(np.arctan2)
 
+    @staticmethod
+    def raw_asuint(x):
+        """The float32 bits of x (a float of any evaluation dtype holds a float32 value)."""
+        return np.ascontiguousarray(np.asarray(x, dtype=np.float32)).view(np.uint32)
+
+    def raw_asfloat(self, x):
+        return np.ascontiguousarray(np.asarray(x, dtype=np.uint32)).view(np.float32).astype(
+            self.F)
+
+    @staticmethod
+    def raw_double_bits(x):
+        """(2, lanes) uint32: the low and high words of each lane's float64 value."""
+        d = np.ascontiguousarray(np.asarray(x, dtype=np.float64))
+        return d.view(np.uint32).reshape(d.shape + (2,))[..., [0, 1]].T.copy()
+
+    def raw_asdouble(self, u):
+        """The float64 of (low, high) words, a (2, lanes) uint32, at the evaluation dtype."""
+        w = np.ascontiguousarray(np.moveaxis(np.asarray(u, dtype=np.uint32), 0, -1))
+        return w.view(np.float64)[..., 0].astype(self.F)
+
     # --- flushing -----------------------------------------------------------------------------
 
     def ftz(self, x):
@@ -476,14 +519,34 @@ class Runtime:
     @staticmethod
     def dot(a, b):
         """Sum of component products, accumulated in component order (one einsum pass: the
-        fastest form on (n, lanes) operands)."""
-        return np.einsum("i...,i...->...", a, b)
+        fastest form on (n, lanes) operands; NumPy's C einsum itself, without the Python
+        wrapper's argument parsing, which costs more than a small chunk's dot)."""
+        return _c_einsum("i...,i...->...", a, b)
+
+    def max(self, a, b):
+        """D3D max (NumPy's fmax: the non-NaN operand); 'ieee' mode: np.maximum.  Into `a`
+        itself when `a` is a temporary nobody else holds (`_scratch`)."""
+        if _scratch(a, sys.getrefcount(a)) and _fits(a, b):
+            return self._max(a, b, out=a)
+        return self._max(a, b)
+
+    def min(self, a, b):
+        """D3D min (fmin), 'ieee': np.minimum; in place as `max` is."""
+        if _scratch(a, sys.getrefcount(a)) and _fits(a, b):
+            return self._min(a, b, out=a)
+        return self._min(a, b)
 
     def length(self, v):
-        return np.sqrt(self.dot(v, v))
+        d = self.dot(v, v)
+        return np.sqrt(d, out=d) if _fresh(d) else np.sqrt(d)
 
     def normalize(self, v):
-        return v / np.sqrt(self.dot(v, v))
+        scratch = _scratch(v, sys.getrefcount(v))
+        d = self.dot(v, v)  # a fresh array (einsum's output) except for one-lane inputs
+        d = np.sqrt(d, out=d) if _fresh(d) else np.sqrt(d)
+        if scratch and _fits(v, d):
+            return np.divide(v, d, out=v)
+        return v / d
 
     def exp(self, x):
         if not self.flush:
@@ -512,15 +575,32 @@ class Runtime:
             return r.astype(np.float16)
         if self.F == np.float32:
             return self.pow32(x, y)
+        scratch = _scratch(x, sys.getrefcount(x))
         x = np.asarray(x)
         y = np.asarray(y)
-        if y.shape[-1] == 1 and y.size <= 16 and x.size and bool(x.min() >= 0) and \
-                bool(np.all(y > 0)) and bool(np.all(np.isfinite(y))):
+        if x.size and self._plain_exponent(y) and bool(x.min() >= 0):
             # A lane-invariant positive exponent and a non-negative base (no NaN): np.power
             # is the d3d value everywhere (0^y = 0), one pass instead of `_pow_general`'s
             # masks -- Blinn-Phong's max(n.h, 0) has zeros in every chunk.
+            if scratch and _fits(x, y):
+                return np.power(x, y, out=x)
             return np.power(x, y)
         return self._pow_general(x, y)
+
+    def _plain_exponent(self, y: np.ndarray) -> bool:
+        """Whether y is lane-invariant, small, positive and finite; remembered per array
+        object (a uniform or memoized exponent is the same object in every chunk of a call,
+        and values are never changed in place), since the tests cost more than a small
+        chunk's pow."""
+        hit = self._exponents.get(id(y))
+        if hit is not None and hit[0] is y:
+            return hit[1]
+        ok = y.shape[-1:] == (1,) and y.size <= 16 and bool(np.all(y > 0)) and \
+            bool(np.all(np.isfinite(y)))
+        if len(self._exponents) > 256:
+            self._exponents.clear()
+        self._exponents[id(y)] = (y, ok)  # the entry keeps y alive, so its id stays its own
+        return ok
 
     def pow32(self, x, y):
         """float32 d3d pow that stays off np.power's slow paths (results below 2^-126, a zero
@@ -645,8 +725,54 @@ class Runtime:
         return np.stack(rows)
 
 
+try:  # NumPy 2: numpy._core; 1.x: numpy.core (the same function np.einsum ends in)
+    from numpy._core.multiarray import c_einsum as _c_einsum
+except ImportError:  # pragma: no cover -- older NumPy
+    try:
+        from numpy.core.multiarray import c_einsum as _c_einsum
+    except ImportError:
+        def _c_einsum(subscripts, *operands):
+            return np.einsum(subscripts, *operands)
+
 _ALIVE = "#alive"  # the memo's list of key objects kept alive (not an int or tuple key)
 _MEMO_LIMIT = 1 << 14  # entries per call; beyond it values are recomputed (still correct)
+
+
+def _probe_refs() -> int:
+    """The reference count a method sees for an argument that is a temporary of its caller
+    (CPython 3.11: the callee's local and getrefcount's own argument), or 0 when a bound
+    variable would look the same -- then nothing is ever taken for scratch."""
+    class _P:
+        def m(self, a):
+            return sys.getrefcount(a)
+
+    p = _P()
+    temp = p.m(np.empty(1))
+    held = np.empty(1)
+    return temp if p.m(held) > temp else 0
+
+
+_TEMP_REFS = _probe_refs()
+
+
+def _scratch(a, refs: int) -> bool:
+    """Whether `a` (seen with `refs` references by an `rt` method it was passed to) is a
+    temporary array that only that call holds: an expression's fresh result, which no
+    variable, struct, memo or other array can see, so the call may overwrite it.  Emitted
+    code never keeps a reference it does not name, so the count is exact."""
+    return refs == _TEMP_REFS and type(a) is np.ndarray and a.base is None and \
+        a.flags.writeable and a.flags.c_contiguous
+
+
+def _fits(a: np.ndarray, b) -> bool:
+    """Whether a ufunc of (a, b) can write its result into `a`: same shape and dtype."""
+    b = np.asarray(b) if not isinstance(b, np.ndarray) else b
+    return a.dtype == b.dtype and np.broadcast_shapes(a.shape, b.shape) == a.shape
+
+
+def _fresh(a) -> bool:
+    """Whether `a` is an array this module made and owns (so it may be overwritten)."""
+    return isinstance(a, np.ndarray) and a.base is None and a.flags.writeable and a.ndim > 0
 
 
 def _one_lane(v) -> bool:

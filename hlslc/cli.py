@@ -10,7 +10,9 @@ driving `main`).
 
 Start-up: a plain `compile` command line is read without argparse (`_plain_compile_args`),
 and otherwise only the named subcommand's options are added to the parser; a command's module
-is imported only when it runs.
+is imported only when it runs.  The precompiled start-up regexes are seeded first
+(`commands.regexes`), and a `compile` process ends without the interpreter's teardown
+(`_end_process`).
 """
 
 from __future__ import annotations
@@ -20,9 +22,13 @@ import os
 import sys
 
 from hlslc import __version__
-from hlslc.commands.common import UsageError, resolve
-from hlslc.commands.compile import TARGETS
-from hlslc.diagnostics import CompileError
+from hlslc.commands import regexes
+
+regexes.seed()  # before the imports below compile their patterns (hlslc/commands/regexes.py)
+
+from hlslc.commands.common import UsageError, resolve  # noqa: E402
+from hlslc.commands.compile import TARGETS  # noqa: E402
+from hlslc.diagnostics import CompileError  # noqa: E402
 
 TYPE_CHECKING = False  # (not typing's: importing typing costs milliseconds)
 if TYPE_CHECKING:
@@ -127,6 +133,8 @@ _COMPILE_OPTIONS = (
     ("--fast", dict(dest="fast", metavar="NAMES",
                     help="accuracy-for-speed rewrites: pow,rsqrt,halfvec or all "
                          "(docs/accuracy.md)")),
+    ("--no-cache", dict(dest="no_cache", action="store_true",
+                        help="neither read nor write the compile cache (docs/performance.md)")),
 )
 
 
@@ -229,6 +237,13 @@ def _eval_options(ev: argparse.ArgumentParser) -> None:
     ev.add_argument("--time", action="store_true", help="print the best evaluation time")
     ev.add_argument("--repeat", type=int, default=1, metavar="K")
     ev.add_argument("--force", action="store_true", help="overwrite an existing output file")
+    # textures and samplers (docs/textures.md); textures may also come in IN.npz as NAME.mip0..
+    ev.add_argument("--samplers", metavar="FILE",
+                    help="sampler states in D3D terms, TOML or JSON (docs/textures.md)")
+    ev.add_argument("--texture", action="append", default=[], metavar="NAME=IMAGE[:FORMAT]",
+                    help="bind an image file (PNG, ...) to Texture2D NAME, full mip chain")
+    ev.add_argument("--quads", action="store_true",
+                    help="the lanes are 2x2 pixel quads, quad-major (derivatives, Sample)")
 
 
 def _check_options(c: argparse.ArgumentParser) -> None:
@@ -237,12 +252,17 @@ def _check_options(c: argparse.ArgumentParser) -> None:
     c.add_argument("-T", dest="profile", help="profile: vs_5_0, ps_5_0, ...")
     c.add_argument("--hazards", action="store_true",
                    help="list where the shader can produce NaN/inf (docs/stability.md)")
+    c.add_argument("--witness-json", metavar="FILE",
+                   help="write every hazard's searched triggering input (all leaves) as JSON")
+    c.add_argument("--seed", type=int, default=0, help="seed of the hazard search (default 0)")
 
 
 def _bench_options(b: argparse.ArgumentParser) -> None:
     b.add_argument("which", nargs="*", help="benchmark names (default: all)")
     b.add_argument("--quick", action="store_true", help="fewer repeats and lanes")
     b.add_argument("--out", default=None, help="results folder (default: docs/)")
+    b.add_argument("--corpus", action="append", default=None, metavar="DIR",
+                   help="corpus folder with manifest.toml, for `bench corpus` (repeatable)")
 
 
 # subcommand -> (its line in `hlslc --help`, the function adding its options, or the
@@ -303,14 +323,15 @@ def _named_command(argv: list[str]) -> str | None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line `argv` (default: the process's own, sys.argv[1:])."""
+    """Run the command line `argv` (default: the process's own, sys.argv[1:]).  With the
+    process's own command line, a `compile` ends the process itself (see `_end_process`)."""
     # A command is a short-lived process that builds thousands of small acyclic objects: the
     # cycle collector would only rescan them (a few ms of every compile).  Restored on return,
     # for callers that run `main` in-process (the tests).
     was_enabled = gc.isenabled()
     gc.disable()
     try:
-        return _main(argv)
+        code = _main(argv)
     finally:
         if argv is None:
             # The process's own command line: the process ends next.  Its exit would run a
@@ -319,10 +340,31 @@ def main(argv: list[str] | None = None) -> int:
             gc.freeze()
         if was_enabled:
             gc.enable()
+    if argv is None and sys.argv[1:2] == ["compile"]:
+        _end_process(code)
+    return code
+
+
+def _end_process(code: int) -> None:
+    """End a `compile` process now, skipping the interpreter's teardown.
+
+    Tearing down deallocates every module and object one by one -- the tables, the AST, the
+    IR, the writer's state: ~2.5% of a compile's instructions (callgrind).  A compile has
+    nothing left to do by then: its output file and cache entry are closed, it registers no
+    atexit hook or finalizer, and the two standard streams are flushed here.  Other commands
+    (which may use NumPy, GL contexts, atexit hooks) end the usual way.
+    """
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a closed pipe or stream: nothing more can reach it
+            pass
+    os._exit(code)
 
 
 def _main(argv: list[str] | None) -> int:
-    if argv is None:
+    own = argv is None
+    if own:
         argv = sys.argv[1:]
     args = _plain_compile_args(argv)
     if args is None:
@@ -330,6 +372,9 @@ def _main(argv: list[str] | None) -> int:
             args = build_parser(argv).parse_args(argv)
         except SystemExit as exc:  # argparse: --help/--version exit 0, bad usage exits 2
             return int(exc.code or 0)
+    # The compile cache serves one-shot processes only: an in-process caller (tests, tools
+    # driving `main`) has the compiler warm already and always runs it.
+    args.use_cache = own
     try:
         return int(resolve(COMMANDS[args.command])(args) or 0)
     except UsageError as exc:

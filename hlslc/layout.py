@@ -496,3 +496,50 @@ def float_bits(x: float) -> int:
     import struct as _struct
 
     return _struct.unpack("<I", _struct.pack("<f", x))[0]
+
+
+# --- structured buffers -----------------------------------------------------------------------
+# D3D structured buffers (StructuredBuffer<T>, RWStructuredBuffer<T>) lay elements out as C
+# does: no 16-byte registers, no vec3 -> vec4 rounding.  Source: DXC's wiki, "Buffer Packing"
+# (scalars aligned to their size, 4 bytes for bool/int/uint/float/min-precision types, 8 for
+# double; vectors and matrices aligned by their component; structs by their largest member,
+# arrays by their element); the stride is the element's size.  `struct { float3 a; float b; }`
+# is 16 bytes with b at 12; `{ float3 a; float3 b; }` is 24 (std430 would put b at 16 and
+# stride 32).  Matrices are their vectors back to back (column_major by default, as in
+# cbuffers), arrays their elements back to back.
+
+
+@lru_cache(maxsize=1024)
+def layout_structured(t: Type, major: str | None = None) -> TypeLayout:
+    """The layout of one structured-buffer element of type `t` (offsets from its start)."""
+    major = major or "column"
+    if isinstance(t, Scalar):
+        n = scalar_size(t.kind)
+        return TypeLayout(t, n, n)
+    if isinstance(t, Vector):
+        n = scalar_size(t.scalar.kind)
+        return TypeLayout(t, n * t.size, n)
+    if isinstance(t, Matrix):
+        n = scalar_size(t.scalar.kind)
+        count, comps = (t.cols, t.rows) if major == "column" else (t.rows, t.cols)
+        return TypeLayout(t, n * comps * count, n, major, n * comps)
+    if isinstance(t, Array):
+        elem = layout_structured(t.element, major)
+        return TypeLayout(t, elem.size * t.length, elem.align, elem.major, elem.matrix_stride,
+                          elem, elem.size)
+    if isinstance(t, Struct):
+        placed: list[FieldLayout] = []
+        end, align = 0, 4
+        for f in t.fields:
+            fl = layout_structured(f.type, f.major or major)
+            off = _round_up(end, fl.align)
+            placed.append(FieldLayout(f.name, off, fl))
+            end = off + fl.size
+            align = max(align, fl.align)
+        return TypeLayout(t, _round_up(end, align), align, fields=tuple(placed))
+    raise LayoutError(f"type '{t}' cannot be stored in a structured buffer")
+
+
+def structured_stride(t: Type, major: str | None = None) -> int:
+    """Bytes between consecutive elements of a StructuredBuffer<t> (GetDimensions' stride)."""
+    return layout_structured(t, major).size

@@ -125,7 +125,8 @@ class OriginMap:
 
 
 def read_source(path: str, diags: Diagnostics) -> SourceFile:
-    """Read a file as UTF-8 (BOM allowed); binary or undecodable input is an error."""
+    """Read a file as UTF-8 (BOM allowed; other bytes as Windows-1252, with a warning);
+    binary input is an error."""
     try:
         with open(path, "rb") as fh:
             data = fh.read()
@@ -135,20 +136,36 @@ def read_source(path: str, diags: Diagnostics) -> SourceFile:
 
 
 def decode_source(path: str, data: bytes, diags: Diagnostics) -> SourceFile:
-    """`data` as the text of `path`: a NUL byte or invalid UTF-8 is fatal, at its place."""
+    """`data` as the text of `path`: UTF-8 (BOM allowed); a NUL byte is fatal, at its place.
+
+    Bytes that are not UTF-8 are read as Windows-1252 (whose printable range contains
+    Latin-1's; the five bytes it leaves undefined map as Latin-1 does) with a warning at the
+    first one: old D3D samples carry such bytes in their comments.  Outside comments and
+    strings a non-ASCII character is then the lexer's error, at its place."""
     if data.startswith(b"\xef\xbb\xbf"):
         data = data[3:]
     if b"\x00" in data:
         line = data[: data.index(b"\x00")].count(b"\n") + 1
         raise diags.fatal("file looks binary (contains a NUL byte)",
                           Span(SourceFile(path, ""), line, 1))
+    bad = None
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        line = data[: exc.start].count(b"\n") + 1
-        col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
-        raise diags.fatal(
-            f"file is not valid UTF-8 (byte 0x{data[exc.start]:02x})",
-            Span(SourceFile(path, ""), line, col),
-        ) from None
-    return SourceFile(path, text.replace("\r\n", "\n").replace("\r", "\n"))
+        bad = exc.start
+        text = "".join(chr(b) if b in _CP1252_UNDEFINED else bytes((b,)).decode("cp1252")
+                       for b in data) if _has_undefined(data) else data.decode("cp1252")
+    source = SourceFile(path, text.replace("\r\n", "\n").replace("\r", "\n"))
+    if bad is not None:
+        line = data[:bad].count(b"\n") + 1
+        col = len(data[data.rfind(b"\n", 0, bad) + 1:bad].decode("cp1252", "replace")) + 1
+        diags.warning(f"file is not valid UTF-8 (byte 0x{data[bad]:02x}); read as "
+                      "Windows-1252 (Latin-1)", Span(source, line, col))
+    return source
+
+
+_CP1252_UNDEFINED = frozenset((0x81, 0x8D, 0x8F, 0x90, 0x9D))
+
+
+def _has_undefined(data: bytes) -> bool:
+    return any(b in data for b in (b"\x81", b"\x8d", b"\x8f", b"\x90", b"\x9d"))

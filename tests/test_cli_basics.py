@@ -72,7 +72,7 @@ def test_missing_input_file_exits_1(shaders):
 @pytest.mark.parametrize("args", [
     ["compile", "good.hlsl", "--no-such-flag"],
     ["compile", "good.hlsl", "-E", "main", "-T", "xs_9_9"],
-    ["compile", "good.hlsl", "-E", "main", "-T", "ps_4_0"],
+    ["compile", "good.hlsl", "-E", "main", "-T", "ps_3_0"],  # D3D9's model: not accepted
     ["compile"],
     [],
     ["frobnicate", "good.hlsl"],
@@ -94,7 +94,7 @@ def test_bad_profile_message_names_it(shaders):
     assert proc.returncode == 2 and "xs_9_9" in proc.stderr
 
 
-@pytest.mark.parametrize("profile", ["ps_5_0", "ps_5_1", "ps_6_0", "ps_6_6"])
+@pytest.mark.parametrize("profile", ["ps_4_0", "ps_4_1", "ps_5_0", "ps_5_1", "ps_6_0", "ps_6_6"])
 def test_accepted_profiles(shaders, profile):
     proc = run(["compile", "good.hlsl", "-E", "main", "-T", profile], shaders)
     assert proc.returncode == 0, proc.stderr

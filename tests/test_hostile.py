@@ -226,9 +226,12 @@ def test_random_binary_input(tmp_path):
 
 
 def test_non_utf8_input(tmp_path):
+    # Latin-1 in a comment (old D3D samples): read as Windows-1252, with a warning at its place
+    # (issue 11; tests/test_bugs_issue11.py has the rest).
     write(tmp_path / "latin1.hlsl", "// caf\xe9\n".encode("latin-1") + MAIN.encode())
-    match = assert_rejected(*run_hlslc(["latin1.hlsl", *PS], tmp_path), "latin1.hlsl")
-    assert (match["line"], match["col"]) == ("1", "7")
+    rc, out, err, _ = run_hlslc(["latin1.hlsl", *PS], tmp_path)
+    assert rc == 0 and "Traceback" not in err, err
+    assert "latin1.hlsl:1:7: warning: file is not valid UTF-8 (byte 0xe9)" in err
 
 
 def test_empty_file_missing_entry(tmp_path):

@@ -51,7 +51,13 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("hlslc.diagnostics",),
     ("hlslc.preprocess", "hlslc.ir"),  # the text stage, and the IR every later stage speaks
     ("hlslc.values",),
+    # The TOML key locator of scene files, shared with the sampler files of hlslc.texture (it
+    # imports nothing of hlslc).
+    ("hlslc.scene.locate",),
     ("hlslc.layout",),
+    # Textures and samplers: the sampling reference and its GL objects (which pack structured
+    # buffers with the layout table), used by the runtimes; never the front end.
+    ("hlslc.texture",),
     ("hlslc.front",),
     ("hlslc.passes",),
     ("hlslc.back",),

@@ -238,14 +238,13 @@ def test_array_size_must_be_constant():
     assert messages("void f() { float a[0]; }") == ["array size must be positive, got 0"]
 
 
-def test_textures_and_samplers_not_supported_when_used():
+def test_textures_and_samplers_misused():
+    # Resources lower (tests/test_resources.py); using one as a value is an error.
     decls = "Texture2D gTex : register(t0);\nSamplerState gSam : register(s0);\n"
-    compile_source(decls + "float4 f() { return 0; }", "t.hlsl", Options())
-    assert diagnose(decls + "float4 f(float2 uv) {\n    return gTex.Sample(gSam, uv);\n}") == (
-        "t.hlsl:4:12: error: textures and samplers are not supported yet\n"
-        "    return gTex.Sample(gSam, uv);\n"
-        "           ^~~~")
-    assert messages(decls + "void f() { gTex; }") == ["textures and samplers are not supported yet"]
+    compile_source(decls + "float4 f(float2 uv) { return gTex.Sample(gSam, uv); }", "t.hlsl",
+                   Options())
+    assert messages(decls + "float4 f() { return gTex * 2; }") == [
+        "invalid operands to binary '*' ('Texture2D<float4>' and 'int')"]
 
 
 def test_break_outside_loop_and_unknown_type():
@@ -294,7 +293,8 @@ def test_long_operator_chain():
 
 def test_resource_inside_struct_in_cbuffer():
     src = "struct M { float4 c; Texture2D t; };\ncbuffer cb { M gM; };\n"
-    assert messages(src) == ["textures and samplers are not supported yet"]
+    assert messages(src) == ["a struct with texture, sampler or buffer members is not "
+                             "supported; declare the objects as globals"]
     compile_source("struct M { float4 c; Texture2D t; };\nfloat f() { return 0; }", "t.hlsl",
                    Options())
 

@@ -172,6 +172,42 @@ def _smoothstep(a, b, x):
     return t * t * (3.0 - 2.0 * t)
 
 
+# Issue 11's bit and conversion intrinsics (tests/test_lang_intrinsics.py has their int
+# inputs and GL): here on float arguments, which HLSL converts (to uint for the bit counts:
+# D3D ftou), with oracles from Python's struct and NumPy's binary16.
+def _bits(x):
+    import struct
+
+    return struct.unpack("<I", struct.pack("<f", x))[0]
+
+
+def _ftou(x):
+    return 0 if math.isnan(x) or x <= 0 else min(int(x), 0xFFFFFFFF)
+
+
+def _high(v):
+    return v.bit_length() - 1 if v else 0xFFFFFFFF
+
+
+CASES.update({
+    "asuint": ([S], "uint", _bits, "special", 0),
+    "asint": ([S], "int", lambda x: _bits(x) - ((_bits(x) >> 31) << 32), "special", 0),
+    "asfloat": ([S], S, lambda x: x, "special", 0),
+    "countbits": ([S], "uint", lambda x: bin(_ftou(x)).count("1"), "ints", 0),
+    "reversebits": ([S], "uint", lambda x: int(f"{_ftou(x):032b}"[::-1], 2), "ints", 0),
+    "firstbithigh": ([S], "uint", lambda x: _high(_ftou(x)), "ints", 0),
+    "firstbitlow": ([S], "uint", lambda x: _high(_ftou(x) & -_ftou(x)), "ints", 0),
+    "f32tof16": ([S], "uint", lambda x: int(np.float32(x).astype(np.float16).view(np.uint16))
+                 if not math.isnan(x) else 0x7E00, "ints", 0),
+    "f16tof32": ([S], S, lambda x: float(np.uint16(_ftou(x)).view(np.float16)), "ints", 0),
+    "ldexp": ([S, S], S, lambda x, e: x * 2.0 ** e, "ints", 0),
+    "fma": (["double"] * 3, "double", lambda a, b, c: a * b + c, "ints", 0),
+    "asdouble": ([S, S], "double", lambda lo, hi: __import__("struct").unpack(
+        "<d", __import__("struct").pack("<II", _ftou(lo), _ftou(hi)))[0], "ints", 0),
+    "D3DCOLORtoUBYTE4": (["float4"], "int4", lambda c: [
+        float(math.trunc(c[i] * 255.001953)) for i in (2, 1, 0, 3)], "ints", 0),
+})
+
 CASES["refract"] = CASES["refract"][:2] + (_refract,) + CASES["refract"][3:]
 CASES["smoothstep"] = CASES["smoothstep"][:2] + (_smoothstep,) + CASES["smoothstep"][3:]
 CASES["fmod"] = CASES["fmod"][:2] + (_fmod,) + CASES["fmod"][3:]
@@ -208,7 +244,7 @@ def _evaluator(name):
 
 
 def _shape(t):
-    return {"float": (), "float3": (3,), "float4": (4,), "float3x3": (3, 3)}[t]
+    return {"float": (), "float3": (3,), "float4": (4,), "float3x3": (3, 3), "double": ()}[t]
 
 
 def _to_py(a):

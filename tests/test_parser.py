@@ -171,7 +171,8 @@ def test_resources():
         ast.ResourceDecl("SamplerState", (), (D("gsamLinear", register="s0"),)),
         ast.ResourceDecl("StructuredBuffer", (T("Light"),), (D("gLightsBuf"),)),
         ast.ResourceDecl("Texture2D", (T("float4"),), (D("a"), D("b"))),
-        ast.ResourceDecl("ConstantBuffer", (T("Foo"),), (D("cb", register="b1"),)),
+        ast.ResourceDecl("ConstantBuffer", (T("Foo"),),
+                         (D("cb", register="b1", space="space2"),)),
     )
 
 

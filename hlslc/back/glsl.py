@@ -32,21 +32,24 @@ namer, declarations, the reflection record); imports go one way: compute -> glsl
 
 Invariants: output is deterministic (everything is emitted in IR order or sorted); the writer
 never changes semantics silently -- what GLSL cannot express (integer or bool matrices with
-both dimensions > 1, bool stage varyings) is a `CompileError` with the HLSL span.
+both dimensions > 1 that `passes/int_matrices.py` left: in structs and cbuffers; bool stage
+varyings) is a `CompileError` with the HLSL span.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 
+from hlslc.back import glsl_sync
 from hlslc.back.glsl_cbuffer import CBufferReader
 from hlslc.back.glsl_expr import ExprWriter, is_flat_matrix
 from hlslc.back.glsl_expr import _float_text as _float_text  # re-exported for the tests
 from hlslc.back.glsl_names import Namer
+from hlslc.back.glsl_resources import ResourceBinding, ResourceWriter, reflection_lines
 from hlslc.back.glsl_stage import normalize_semantic, write_main
 from hlslc.diagnostics import CompileError
 from hlslc.ir import nodes as ir
-from hlslc.ir.types import Struct
+from hlslc.ir.types import Matrix, Struct
 from hlslc.layout import BufferLayout, layout_cbuffer
 from hlslc.record import Record, field
 
@@ -63,6 +66,8 @@ class GlslShader(Record, frozen=False):  # (a record: `dataclasses` costs ~8 ms 
     cbuffer_bindings: dict[str, int] = field(default_factory=dict)
     cbuffer_layouts: dict[str, BufferLayout] = field(default_factory=dict)
     block_names: dict[str, str] = field(default_factory=dict)  # cbuffer -> GLSL block name
+    # textures, samplers and buffers: the GLSL objects and bindings (glsl_resources)
+    resources: list[ResourceBinding] = field(default_factory=list)
 
     def varying_locations(self) -> dict[str, int]:
         """Semantic -> location of the VS outputs / PS inputs (for matching a PS to a VS)."""
@@ -113,6 +118,7 @@ def reflection_comment(shader: GlslShader) -> list[str]:
     for cbuffer, binding in shader.cbuffer_bindings.items():
         lines.append(f"//   cbuffer {cbuffer}: binding {binding}, "
                      f"block {shader.block_names.get(cbuffer, cbuffer)}")
+    lines += reflection_lines(shader.resources)
     for old, new in shader.renames.items():
         lines.append(f"//   renamed {old} -> {new} (a GLSL reserved word or built-in)")
     return lines
@@ -134,6 +140,8 @@ class GlslWriter(ExprWriter):
         self.shader = GlslShader("", module.stage or "")
         self._blocks: list = []
         self._decls: list[str] = []  # global declarations a `main` writer adds
+        self._deferred: list[str] = []  # assignments of globals with non-constant initializers
+        self._const_globals: set[ir.Var] = set()  # globals written as GLSL `const`
 
     # --- the surface `main` writers use (glsl_stage.WriterSurface) ----------------------------
 
@@ -180,6 +188,8 @@ class GlslWriter(ExprWriter):
         for g in m.globals:
             self.var_names[g.var] = self.globals.fresh(g.var.name)
         self._setup_cbuffers()
+        self.res = ResourceWriter(self)
+        self.res.scan()
 
         body: list[str] = []
         for g in m.globals:
@@ -188,12 +198,14 @@ class GlslWriter(ExprWriter):
         main_text = self.main(self) if self.main is not None else ""
         self.diags.check()
 
-        out = [f"#version {self.version} core", ""]
+        out = [f"#version {self.version} core", *self.extensions, *self.res.extensions, ""]
         for s in m.structs:
             out.append(self._struct(s))
         out += self._decls
         for text in self._block_decls():
             out.append(text)
+        if self.res.decls:
+            out += [*self.res.decls, ""]
         if self.accessors:
             out.append("")
             out += [d for _, d in self.accessors.values()]
@@ -207,6 +219,7 @@ class GlslWriter(ExprWriter):
             out.append(main_text)
         self.shader.source = "\n".join(out).rstrip() + "\n"
         self.shader.renames = dict(self.renames)
+        self.shader.resources = list(self.res.bindings)
         return self.shader
 
     # --- structs -----------------------------------------------------------------------------
@@ -215,6 +228,8 @@ class GlslWriter(ExprWriter):
         lines = [f"struct {self.struct_names[s.name]}", "{"]
         for f in s.fields:
             lines.append(f"    {self.decl(f.type, self.field_names[(s.name, f.name)])};")
+        if not s.fields:  # GLSL has no empty struct: one member no HLSL name can reach
+            lines.append("    int hlslc_empty;")
         return "\n".join(lines) + "\n};\n"
 
     # --- cbuffers ----------------------------------------------------------------------------
@@ -259,7 +274,16 @@ class GlslWriter(ExprWriter):
 
     def _global(self, g: ir.Global) -> str:
         v = g.var
+        if v.kind is ir.VarKind.SHARED:
+            return glsl_sync.shared_decl(self, g)
         init = self.expr(g.init) if g.init is not None else self.zero(v.type)
+        if g.init is not None and not _is_constant_tree(g.init, self._const_globals):
+            # GLSL wants a constant initializer at global scope; HLSL runs this one (say, a
+            # cbuffer member) before the entry: a plain global, assigned first in the entry.
+            self._deferred.append(f"    {self.var_names[v]} = {init};")
+            return f"{self.decl(v.type, self.var_names[v], v.span)};"
+        if v.const:
+            self._const_globals.add(v)
         q = "const " if v.const else ""
         return f"{q}{self.decl(v.type, self.var_names[v], v.span)} = {init};"
 
@@ -278,6 +302,8 @@ class GlslWriter(ExprWriter):
         head = f"{ret} {self.func_names[sig]}({', '.join(params)})"
         lines = [head]
         self._block(f.body, lines, 0)
+        if sig is self.m.entry and self._deferred:  # the globals HLSL initializes at start
+            lines[1:2] = ["{", *self._deferred]
         return "\n".join(lines) + "\n"
 
     # --- statements --------------------------------------------------------------------------
@@ -310,7 +336,8 @@ class GlslWriter(ExprWriter):
             q = "const " if s.var.const and s.init is not None and _is_constant(s.init) else ""
             out.append(f"{pad}{q}{self.decl(s.var.type, name, s.span)} = {init};")
         elif isinstance(s, ir.Assign):
-            out.append(f"{pad}{self.lvalue(s.target)} = {self.expr(s.value)};")
+            store = self.res.store(s)  # into a RW buffer or texture, else None
+            out.append(pad + (store or f"{self.lvalue(s.target)} = {self.expr(s.value)};"))
         elif isinstance(s, ir.Call):
             out.append(pad + self._call(s) + ";")
         elif isinstance(s, ir.If):
@@ -334,6 +361,10 @@ class GlslWriter(ExprWriter):
             out.append(pad + "continue;")
         elif isinstance(s, ir.Discard):
             out.append(pad + "discard;")
+        elif isinstance(s, ir.Barrier):  # compute statements: glsl_sync
+            out += [pad + line for line in glsl_sync.barrier_lines(s)]
+        elif isinstance(s, ir.Atomic):
+            out.append(pad + glsl_sync.atomic_line(self, s))
         elif isinstance(s, ir.Return):
             out.append(pad + ("return;" if s.value is None else f"return {self.expr(s.value)};"))
         else:
@@ -368,6 +399,29 @@ class GlslWriter(ExprWriter):
         out.append(f"{pad}do")
         self._block(s.body, out, depth)
         out[-1] += f" while ({cond or 'true'});"
+
+
+def _is_constant_tree(e: ir.Expr, consts: set) -> bool:
+    """Whether the writer spells `e` as a GLSL constant expression (what a global initializer
+    must be): literals, `const` globals (`consts`), and constructors, conversions, splats,
+    swizzles, members and the native + - * (not on matrices) of such."""
+    if isinstance(e, ir.Literal):
+        return True
+    if isinstance(e, ir.Load):
+        return e.var in consts
+    if isinstance(e, ir.Construct):
+        return all(_is_constant_tree(a, consts) for a in e.args)
+    if isinstance(e, (ir.Convert, ir.Splat)):
+        return _is_constant_tree(e.value, consts)
+    if isinstance(e, (ir.Swizzle, ir.Member)):
+        return _is_constant_tree(e.base, consts)
+    if isinstance(e, ir.Unary):
+        return e.op == "-" and not isinstance(e.type, Matrix) and \
+            _is_constant_tree(e.operand, consts)
+    if isinstance(e, ir.Binary):
+        return (e.op in ("+", "-", "*") and not isinstance(e.type, Matrix)
+                and _is_constant_tree(e.lhs, consts) and _is_constant_tree(e.rhs, consts))
+    return False
 
 
 def _is_constant(e: ir.Expr) -> bool:

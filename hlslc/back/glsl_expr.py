@@ -39,6 +39,7 @@ from hlslc.back.glsl_helpers import Helpers, define_for, zero_literal
 from hlslc.back.glsl_names import Namer
 from hlslc.diagnostics import Diagnostics
 from hlslc.ir import nodes as ir
+from hlslc.ir.intrinsics import RESOURCE_METHODS
 from hlslc.ir.types import (
     Array,
     Matrix,
@@ -80,7 +81,17 @@ NATIVE: dict[str, str] = {
     "transpose": "transpose", "trunc": "trunc",
     "raw_udiv": "/", "raw_umod": "%", "raw_shl": "<<", "raw_shr": ">>", "raw_ftoi": "()",
     "raw_ftou": "()", "raw_atan": "atan", "raw_atan2": "atan",
+    "raw_asuint": "floatBitsToUint", "raw_asfloat": "uintBitsToFloat", "fma.f": "fma",
+    "raw_asdouble": "packDouble2x32", "raw_double_bits": "unpackDouble2x32",
 }
+# Pixel-shader derivatives (`_derivative` checks the stage); fwidth is |ddx| + |ddy|.  Resource
+# methods are spelled by glsl_resources.ResourceWriter.intrinsic.
+NATIVE.update({
+    "ddx": "dFdx", "ddy": "dFdy", "ddx_coarse": "dFdxCoarse", "ddy_coarse": "dFdyCoarse",
+    "ddx_fine": "dFdxFine", "ddy_fine": "dFdyFine", "fwidth": "fwidth",
+    **{name: name for name in RESOURCE_METHODS},
+})
+_DERIVATIVES = ("ddx", "ddy", "ddx_coarse", "ddy_coarse", "ddx_fine", "ddy_fine", "fwidth")
 _INFIX = ("/", "%", "<<", ">>")
 
 
@@ -110,6 +121,8 @@ class ExprWriter:
         self.declared: set[ir.Var] = set()
         self.fn_namer: Namer | None = None
         self._acc_names: dict[str, str] = {}
+        self.res = None  # glsl_resources.ResourceWriter, set by the driver
+        self.extensions: list[str] = []
 
     def error(self, msg: str, span) -> str:
         self.diags.error(f"GLSL backend: {msg}", span)
@@ -160,7 +173,8 @@ class ExprWriter:
         if isinstance(t, Array):
             return f"{self.type_name(t)}({', '.join([self.zero(t.element)] * t.length)})"
         if isinstance(t, Struct):
-            return f"{self.type_name(t)}({', '.join(self.zero(f.type) for f in t.fields)})"
+            fields = [self.zero(f.type) for f in t.fields] or ["0"]  # an empty struct's stand-in
+            return f"{self.type_name(t)}({', '.join(fields)})"
         raise TypeError(t)
 
     # --- uniform reads -----------------------------------------------------------------------
@@ -250,6 +264,10 @@ class ExprWriter:
             path = self._uniform_path(e)
             if path is not None:
                 return self._uniform_read(path[0], path[1], e.span), _ATOM
+            if self.res is not None and not isinstance(e, ir.Load):
+                got = self.res.element_read(e)  # sbuf[i].m, rwtex[p], buf[i]
+                if got is not None:
+                    return got
         if isinstance(e, ir.Literal):
             return self._literal(e)
         if isinstance(e, ir.Load):
@@ -426,6 +444,8 @@ class ExprWriter:
         t = e.type
         g = self.type_name(t, e.span)
         if isinstance(t, (Struct, Array)):
+            if isinstance(t, Struct) and not t.fields:  # GLSL's stand-in member (glsl.py)
+                return f"{g}(0)", _ATOM
             return f"{g}({', '.join(self.expr(a) for a in e.args)})", _ATOM
         parts: list[str] = []
         any_mat = any(isinstance(a.type, Matrix) and not is_flat_matrix(a.type) for a in e.args)
@@ -455,6 +475,10 @@ class ExprWriter:
     def _intrinsic(self, e: ir.Intrinsic) -> tuple[str, int]:
         name = e.name
         args = e.args
+        if name in RESOURCE_METHODS:
+            return self.res.intrinsic(e)
+        if name in _DERIVATIVES:
+            self._derivative(e)
         spelling = native_spelling(name, *(a.type for a in args))
         if spelling is None:
             return self.error(f"intrinsic '{name}' was not legalized for GLSL", e.span), _ATOM
@@ -478,6 +502,15 @@ class ExprWriter:
             return self._matrix_columns(e, template), _ATOM
         return template.format(*(self.expr(a) for a in args)), _ATOM
 
+
+    def _derivative(self, e: ir.Intrinsic) -> None:
+        if self.m.stage != "ps" and self.main is not None:
+            self.error(f"'{e.name}' needs a pixel shader's 2x2 quads (the GL compute eval "
+                       "wrapper has no derivatives)", e.span)
+        if ("coarse" in e.name or "fine" in e.name) and self.version < 450:
+            ext = "#extension GL_ARB_derivative_control : require"
+            if ext not in self.extensions:
+                self.extensions.append(ext)
 
     def _matrix_columns(self, e: ir.Intrinsic, template: str) -> str:
         """A component-wise intrinsic on matrices: GLSL built-ins take vectors, so apply it

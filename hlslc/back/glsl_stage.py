@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from hlslc.back.glsl_names import Namer
 from hlslc.ir import nodes as ir
-from hlslc.ir.types import ScalarKind, Struct, Type, Vector, Void, scalar_of
+from hlslc.ir.types import Array, Matrix, ScalarKind, Struct, Type, Vector, Void, scalar_of
 
 TYPE_CHECKING = False  # (not typing's: `hlslc compile` never imports typing, ~3 ms)
 if TYPE_CHECKING:
@@ -73,15 +73,57 @@ def numthreads(entry: ir.Signature) -> tuple[int, int, int]:
     return 1, 1, 1
 
 
+def split_semantic(sem: str) -> tuple[str, int]:
+    """'TEXCOORD3' -> ('TEXCOORD', 3); 'COLOR' -> ('COLOR', 0)."""
+    k = len(sem)
+    while k > 0 and sem[k - 1].isdigit():
+        k -= 1
+    return sem[:k], int(sem[k:] or 0)
+
+
+def _slots(t: Type) -> int:
+    """How many semantic indices a D3D signature element of type `t` takes (a matrix: one
+    per row)."""
+    return t.rows if isinstance(t, Matrix) else 1
+
+
+def _flat(w: WriterSurface, t: Type, path: str):
+    """(access path suffix, type) of every leaf of a value, arrays element by element."""
+    if isinstance(t, Struct):
+        for f in t.fields:
+            yield from _flat(w, f.type, f"{path}.{w.field_name(t, f.name)}")
+    elif isinstance(t, Array):
+        for i in range(t.length):
+            yield from _flat(w, t.element, f"{path}[{i}]")
+    else:
+        yield path, t
+
+
+def _numbered(w: WriterSurface, t: Type, sem: str, path: str):
+    """D3D's rule for a semantic on an aggregate: the leaves take consecutive indices from
+    it (`float4 m[2] : A` is A0, A1; `PSIn i : INPUT` gives its fields INPUT0, INPUT1, ...,
+    overriding their own semantics, as FXC and DXC do)."""
+    base, index = split_semantic(sem)
+    for p, leaf in _flat(w, t, path):
+        yield normalize_semantic(f"{base}{index}"), p, leaf
+        index += _slots(leaf)
+
+
 def _leaves(w: WriterSurface, t: Type, sem: str | None, path: str, span):
     """(semantic, access path suffix, type) for every stage-interface leaf of a value."""
     if isinstance(t, Struct):
+        if sem is not None:
+            yield from _numbered(w, t, sem, path)
+            return
         for f in t.fields:
             fname = w.field_name(t, f.name)
             yield from _leaves(w, f.type, f.semantic, f"{path}.{fname}", span)
         return
     if sem is None:
         w.error(f"entry point value '{path}' has no semantic", span)
+        return
+    if isinstance(t, Array) and not sem.upper().startswith("SV_"):
+        yield from _numbered(w, t, sem, path)
         return
     yield normalize_semantic(sem), path, t
 
@@ -129,8 +171,10 @@ def write_main(w: WriterSurface) -> str:
         for sem, path, t in leaves:
             g = w.type_name(t)
             src = None
-            if stage == "vs" and not sem.startswith("SV_"):
-                vname = namer.fresh(f"{p.var.name}{path}".replace(".", "_"), report=False)
+            if stage == "vs" and (not sem.startswith("SV_") or sem == "SV_Position"):
+                # (a VS's SV_Position input is an ordinary attribute)
+                vname = namer.fresh(f"{p.var.name}{path}".replace(".", "_").replace("[", "")
+                                    .replace("]", ""), report=False)
                 decls.append(f"layout(location = {vs_loc}) in {g} {vname};")
                 w.shader.inputs.append((sem, vs_loc, vname, g))
                 vs_loc += 1
@@ -167,9 +211,12 @@ def write_main(w: WriterSurface) -> str:
         base = rname if p is None else local_of[p]
         for sem, path, t in leaves:
             g = w.type_name(t)
-            dst = _output(w, namer, sem, t, g, locs, decls, span)
-            val = f"{base}{path}"
-            if sem == "SV_Position":
+            val = f"{base}{path}" if sem != "SV_COVERAGE" else f"int({base}{path})"
+            dst = None if sem.startswith(_DISTANCES) else \
+                _output(w, namer, sem, t, g, locs, decls, span)
+            if sem.startswith(_DISTANCES):
+                body.extend(_distance_output(w, sem, t, val, span))
+            elif sem == "SV_Position":
                 body.append(f"    gl_Position = {val};")
                 if w.remap_depth:
                     body.append("    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;")
@@ -190,12 +237,17 @@ def _builtin_input(w: WriterSurface, sem: str, t: Type, span) -> str:
         ("vs", "SV_INSTANCEID"): ("uint(gl_InstanceID)", 1),
         ("ps", "SV_Position"): ("vec4(gl_FragCoord.xyz, 1.0 / gl_FragCoord.w)", 4),
         ("ps", "SV_ISFRONTFACE"): ("gl_FrontFacing", 1),
+        ("ps", "SV_PRIMITIVEID"): ("uint(gl_PrimitiveID)", 1),
+        ("ps", "SV_COVERAGE"): ("uint(gl_SampleMaskIn[0])", 1),
+        ("ps", "SV_SAMPLEINDEX"): ("uint(gl_SampleID)", 1),
         ("cs", "SV_DISPATCHTHREADID"): ("gl_GlobalInvocationID", 3),
         ("cs", "SV_GROUPID"): ("gl_WorkGroupID", 3),
         ("cs", "SV_GROUPTHREADID"): ("gl_LocalInvocationID", 3),
         ("cs", "SV_GROUPINDEX"): ("gl_LocalInvocationIndex", 1),
     }
     hit = table.get((stage, sem))
+    if hit is None and stage == "ps" and sem.startswith(_DISTANCES):
+        return _distance_input(w, sem, t, span)
     if hit is None:
         return w.error(f"system value '{sem}' is not supported as a {stage} input", span)
     src, m = hit
@@ -226,7 +278,54 @@ def _output(w: WriterSurface, namer: Namer, sem: str, t: Type, g: str, locs, dec
         decls.append(f"layout(location = {n}) out {g} {name};")
         w.shader.outputs.append((sem, n, name, g))
         return name
-    if stage == "ps" and sem == "SV_DEPTH":
+    if stage == "ps" and sem in _DEPTHS:
         w.shader.outputs.append((sem, None, "gl_FragDepth", g))
+        if _DEPTHS[sem]:  # conservative depth: GL 4.2's layout on the redeclared built-in
+            decls.append(f"layout({_DEPTHS[sem]}) out float gl_FragDepth;")
         return "gl_FragDepth"
+    if stage == "ps" and sem == "SV_COVERAGE":
+        w.shader.outputs.append((sem, None, "gl_SampleMask", g))
+        return "gl_SampleMask[0]"
     return w.error(f"'{sem}' is not supported as a {stage} output", span)
+
+
+# --- system values of issue 11 (R3; docs/semantics.md "System values") -----------------------
+
+_DEPTHS = {"SV_DEPTH": None, "SV_DEPTHGREATEREQUAL": "depth_greater",
+           "SV_DEPTHLESSEQUAL": "depth_less"}
+_DISTANCES = ("SV_CLIPDISTANCE", "SV_CULLDISTANCE")
+
+
+def _distance_slots(w: WriterSurface, sem: str, t: Type, span):
+    base = "gl_ClipDistance" if sem.startswith("SV_CLIP") else "gl_CullDistance"
+    index = sem[len("SV_CLIPDISTANCE"):]
+    if (index and not index.isdigit()) or not scalar_of(t).kind.is_float \
+            or int(index or 0) > 1:
+        w.error(f"'{sem}' is supported as a float value with semantic index 0 or 1", span)
+        return base, 0, 0
+    if base == "gl_CullDistance" and getattr(w, "version", 450) < 450:
+        w.error(f"'{sem}' needs GLSL 4.50 (gl_CullDistance is not in 4.30): compile with "
+                "--glsl-version 450", span)
+        return base, 0, 0
+    return base, 4 * int(index or 0), t.size if isinstance(t, Vector) else 1
+
+
+def _distance_input(w: WriterSurface, sem: str, t: Type, span) -> str:
+    """A pixel shader reading the interpolated distances its vertex shader wrote."""
+    base, k, n = _distance_slots(w, sem, t, span)
+    parts = ", ".join(f"{base}[{k + i}]" for i in range(n))
+    return f"{w.type_name(t)}({parts})"
+
+
+def _distance_output(w: WriterSurface, sem: str, t: Type, val: str, span) -> list[str]:
+    """`SV_ClipDistanceK` / `SV_CullDistanceK` (a float or floatN): component i of semantic
+    index K is array element 4K + i of `gl_ClipDistance` / `gl_CullDistance`, as D3D packs
+    up to two float4 registers of each into one array of distances."""
+    if w.module.stage != "vs":
+        w.error(f"'{sem}' is supported as a vertex shader output only", span)
+        return []
+    base, k, n = _distance_slots(w, sem, t, span)
+    w.shader.outputs.append((sem, None, base, w.type_name(t)))
+    if n == 1:
+        return [f"    {base}[{k}] = float({val});"]
+    return [f"    {base}[{k + i}] = float({val}.{'xyzw'[i]});" for i in range(n)]

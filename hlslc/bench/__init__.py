@@ -25,10 +25,12 @@ BENCHMARKS = {
     "stable": "hlslc.bench.stability",
     "hazards": "hlslc.conform.stability:run_hazards",
     "accuracy": "hlslc.bench.accuracy",
+    "corpus": "hlslc.bench.corpus",  # needs --corpus DIR (held-out corpora live outside)
 }
 # Sections that are not performance: spliced into their own page between the markers
 # `<!-- NAME:begin -->` and `<!-- NAME:end -->` instead of into performance.md.
-ELSEWHERE = {"hazards": "stability.md", "accuracy": "accuracy.md"}
+ELSEWHERE = {"hazards": "stability.md", "accuracy": "accuracy.md",
+             "corpus": "corpus.md"}  # (no such page: the corpus section stays in docs/bench/)
 
 
 class BenchUnavailable(Exception):

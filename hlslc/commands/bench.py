@@ -29,7 +29,9 @@ def cmd_bench(args) -> int:
         print(f"bench: running {name} ...", file=sys.stderr)
         try:
             target = BENCHMARKS[name]
-            text = resolve(target if ":" in target else f"{target}:run")(quick=args.quick)
+            extra = {"corpus": args.corpus} if name == "corpus" else {}
+            text = resolve(target if ":" in target else f"{target}:run")(quick=args.quick,
+                                                                         **extra)
         except BenchUnavailable as exc:
             raise UsageError(str(exc)) from exc
         with open(os.path.join(sections, f"{name}.md"), "w", encoding="utf-8") as fh:

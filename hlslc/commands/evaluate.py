@@ -92,6 +92,7 @@ def cmd_eval(args) -> int:
                     f"(functions: {known})")
     inputs = load_npz(args.inputs, "inputs")
     uniforms = load_npz(args.uniforms, "uniforms") if args.uniforms else {}
+    inputs, resources = _resources(module, inputs, args)
     load_function = _load_backend(args.backend)
     kwargs = {"dtype": args.dtype, "stable": getattr(args, "stable", False),
               "fast": fast_from_args(args)}
@@ -106,14 +107,17 @@ def cmd_eval(args) -> int:
         result = None
         for _ in range(args.repeat):
             t0 = time.perf_counter()
-            result = ev(inputs, uniforms)
+            result = ev(inputs, uniforms, **resources)
             best = min(best, time.perf_counter() - t0)
     except ValueError as exc:
         raise _fail(str(exc)) from None
     except RuntimeError as exc:
         from hlslc.back.numpy import loop_span
         from hlslc.run.np_rt import LoopLimitError
+        from hlslc.run.np_texture import QuadError
 
+        if isinstance(exc, QuadError):
+            raise _fail(f"function '{args.function}': {exc}") from None
         if not isinstance(exc, LoopLimitError):
             raise
         span = loop_span(module, exc.function, exc.loop)
@@ -123,3 +127,49 @@ def cmd_eval(args) -> int:
         print(contract.format_timing(n, best), file=sys.stderr)
     write_npz(args.output, result)
     return 0
+
+
+def _resources(module, inputs: dict, args) -> tuple[dict, dict]:
+    """(lane inputs, keyword arguments of the evaluator) -- the textures given in IN.npz as
+    NAME.mip0, NAME.mip1, ... (+ NAME.format) or by --texture NAME=IMAGE[:FORMAT], structured
+    buffers as record arrays named like the buffer, the sampler states of --samplers FILE,
+    and --quads (docs/textures.md)."""
+    from hlslc.run.np_texture import (
+        declared_buffers,
+        declared_textures,
+        split_texture_inputs,
+        texture_from_image,
+    )
+
+    kwargs: dict = {}
+    if getattr(args, "quads", False):
+        kwargs["quads"] = True
+    try:
+        inputs, textures = split_texture_inputs(module, inputs)
+        for name in sorted(declared_buffers(module)):  # record arrays, by the buffer's name
+            if name in inputs:
+                textures[name] = inputs.pop(name)
+        declared = declared_textures(module)
+        for spec in getattr(args, "texture", None) or []:
+            name, sep, rest = spec.partition("=")
+            if not sep or not rest:
+                raise UsageError(f"--texture takes NAME=IMAGE[:FORMAT], not '{spec}'")
+            if name not in declared:
+                known = ", ".join(declared) or "none"
+                raise _fail(f"--texture: the shader has no texture named '{name}' "
+                            f"(textures: {known})")
+            path, fmt = rest, "R8G8B8A8_UNORM"
+            head, colon, tail = rest.rpartition(":")
+            if colon and tail and "/" not in tail and not os.path.exists(rest):
+                path, fmt = head, tail
+            textures[name] = texture_from_image(name, declared[name], path, fmt)
+    except ValueError as exc:
+        raise _fail(str(exc)) from None
+    resources: dict = dict(textures)
+    if getattr(args, "samplers", None):
+        from hlslc.texture.sampler import load_samplers
+
+        resources.update(load_samplers(args.samplers))  # CompileError: FILE:LINE:COL
+    if resources:
+        kwargs["resources"] = resources
+    return inputs, kwargs

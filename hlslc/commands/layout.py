@@ -45,7 +45,7 @@ def cmd_layout(args) -> int:
     diags.check()
     diags.print()
     if args.json:
-        sys.stdout.write(to_json(layouts) + "\n")
+        sys.stdout.write(to_json(layouts, resources_json(module)) + "\n")
     else:
         sys.stdout.write(listing(layouts, diagram=args.diagram))
     return 0
@@ -67,9 +67,31 @@ def warn_differences(cb, diags, *, default_major: str = "column") -> None:
 # --- JSON -------------------------------------------------------------------------------------
 
 
-def to_json(layouts: list[BufferLayout]) -> str:
+def to_json(layouts: list[BufferLayout], resources: dict | None = None) -> str:
     doc = {"version": SCHEMA_VERSION, "cbuffers": [buffer_json(b) for b in layouts]}
+    if resources:
+        doc.update(resources)
     return json.dumps(doc, indent=2)
+
+
+def resources_json(module) -> dict:
+    """Textures, samplers and buffers (only for a module that declares some): each declared
+    object, and the GLSL objects the writer binds for the ones the code uses (docs/glsl.md,
+    "Textures": combined samplers, images, storage buffers)."""
+    if not module.resources:
+        return {}
+    from hlslc.back.glsl import emit_glsl
+
+    declared = []
+    for r in module.resources:
+        reg = None if r.register is None else f"{r.register[0]}{r.register[1]}"
+        declared.append({"name": r.var.name, "kind": r.var.type.hlsl, "register": reg,
+                         "space": r.space})
+    try:
+        bindings = [b.as_dict() for b in emit_glsl(module).resources]
+    except CompileError:
+        return {"resources": declared}  # the GLSL writer's errors belong to `compile`
+    return {"resources": declared, "glsl_bindings": bindings}
 
 
 def buffer_json(b: BufferLayout) -> dict[str, Any]:

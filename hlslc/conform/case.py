@@ -34,7 +34,7 @@ DEFAULT_LANES = 256
 _TOP = {"kind", "description", "function", "source", "profile", "defines", "tags", "lanes",
         "seed", "dtypes", "executors", "fp", "cross", "inputs", "uniforms", "expect",
         "compare", "xfail", "not_run", "denormals", "cbuffer", "poison", "vs", "ps", "size",
-        "scene", "stable", "fast"}
+        "scene", "stable", "fast", "textures", "samplers"}
 _EXPECT = {"oracle", "args", "kwargs", "values", "agree", "reference"}
 _COMPARE = {"output", "executor", "rule", "source"}
 _INPUT = {"values", "gen", "cycle"}
@@ -314,6 +314,13 @@ def parse_case(path: str, text: str) -> Case:
                          "case's executors; drop it from 'dtypes'/'executors' or pick another",
                          c.h.find("reference", "expect"))
     extra = {k: doc[k] for k in ("cbuffer", "poison", "vs", "ps", "size", "scene") if k in doc}
+    if "textures" in doc or "samplers" in doc:  # hlslc.conform.textures checks them
+        from hlslc.conform.textures import check_header
+
+        try:
+            extra.update(check_header(doc))
+        except HeaderValueError as exc:
+            raise c.fail(str(exc), h.find(exc.key, exc.table)) from None
     if kind == "image":
         for k in ("vs", "ps"):
             if k not in extra:

@@ -164,6 +164,41 @@ def _choice(rng, n, shape, kind, spec):
     return rng.choice(np.asarray(vals, dtype=np.float64), size=(n,) + shape)
 
 
+def _texel(rng, n, shape, kind, spec):
+    """Texture coordinates (k + f) / size, f in [0.1, 0.9]: at least 0.1 texel from every
+    texel boundary of every mip level of a power-of-two texture (docs/textures.md), where D3D's
+    8-bit fixed-point snapping and a float32 GL driver may pick different texels."""
+    size = np.broadcast_to(np.asarray(spec.get("size", 8), dtype=np.float64), shape or (1,))
+    lo, hi = _range(spec, (-2.0, 3.0))
+    k = np.floor(rng.uniform(lo, hi, (n,) + (shape or (1,))) * size)
+    f = rng.uniform(0.1, 0.9, (n,) + (shape or (1,)))
+    if spec.get("gather"):  # also 0.1 texel from the centres, where a 2x2 footprint moves
+        f = 0.5 + np.where(rng.random(f.shape) < 0.5, -1, 1) * rng.uniform(0.1, 0.4, f.shape)
+    out = (k + f) / size
+    return out.reshape((n,) + shape)
+
+
+def _lod(rng, n, shape, kind, spec):
+    """LODs k + g with g in [0.05, 0.45] or [0.55, 0.95]: away from the nearest-mip ties and
+    from the magnification switch at 0 (docs/textures.md)."""
+    lo, hi = _range(spec, (-2.0, 5.0))
+    k = np.floor(rng.uniform(lo, hi, (n,) + shape))
+    g = rng.uniform(0.05, 0.45, (n,) + shape) + 0.5 * rng.integers(0, 2, (n,) + shape)
+    return k + g
+
+
+def _cubedir(rng, n, shape, kind, spec):
+    """Directions into a cube map of `size` texels per face whose face coordinates keep
+    0.1 texel from the texel boundaries (and so from the face edges)."""
+    from hlslc.texture.address import cube_direction
+
+    size = int(spec.get("size", 8))
+    face = rng.integers(0, 6, n)
+    st = (rng.integers(0, size, (n, 2)) + rng.uniform(0.1, 0.9, (n, 2))) / size
+    x, y, z = cube_direction(face, 2 * st[:, 0] - 1, 2 * st[:, 1] - 1)
+    return (np.stack([x, y, z], 1) * rng.uniform(0.5, 3.0, (n, 1))).reshape((n,) + shape)
+
+
 def _g(name, params, make, doc) -> Generator:
     return Generator(name, frozenset(params.split()), make, doc)
 
@@ -184,6 +219,10 @@ GENERATORS: dict[str, Generator] = {g.name: g for g in [
        "(uint: 0..2, 7, 31..33, 2^31-1, 2^31, 2^32-2, 2^32-1), cycled"),
     _g("const", "value", _const, "the same value in every lane"),
     _g("choice", "from", _choice, "values drawn at random from a list"),
+    _g("texel", "size range gather", _texel, "texture coordinates 0.1 texel or more from every "
+       "texel boundary of a power-of-two texture of `size` (range in texture repeats)"),
+    _g("lod", "range", _lod, "LODs away from nearest-mip ties and the magnification switch"),
+    _g("cubedir", "size", _cubedir, "cube-map directions 0.1 texel or more from texel edges"),
 ]}
 
 

@@ -61,6 +61,8 @@ class Declarator(Node):
     packoffset: tuple[str, str | None] | None = None
     register: str | None = None
     init: Expr | InitList | None = None
+    space: str | None = None  # `register(t0, space1)`: 'space1'
+    state: tuple[tuple[str, Expr], ...] = ()  # a sampler state block's `Name = value;`s
     span: Span | None = _span()
 
 
@@ -76,8 +78,14 @@ class VarDecl(Node):
 
 
 class StructDecl(Node):
+    """`struct name { fields; methods } declarators;`: `name` is '' for an anonymous struct,
+    `methods` its member functions, `declarators` the variables it declares at once."""
+
     name: str
     fields: tuple[VarDecl, ...]
+    methods: tuple[FunctionDecl, ...] = ()
+    declarators: tuple[Declarator, ...] = ()
+    modifiers: tuple[str, ...] = ()
     span: Span | None = _span()
 
 
@@ -102,8 +110,9 @@ class ResourceDecl(Node):
 
 
 class Param(Node):
-    """A function parameter: modifiers (in out inout uniform const, interpolation), type, name,
-    array dims, semantic and default value."""
+    """A function parameter: modifiers (in out inout uniform const, interpolation), type, name
+    ('' when left out, as in a prototype `float f(float);`), array dims, semantic and default
+    value."""
 
     modifiers: tuple[str, ...]
     type: TypeRef
@@ -203,6 +212,24 @@ class While(Stmt):
 class DoWhile(Stmt):
     body: Stmt
     cond: Expr
+    attributes: tuple[Attribute, ...] = ()
+    span: Span | None = _span()
+
+
+class SwitchCase(Node):
+    """One group of a switch: its labels (constant expressions, None for `default`) and the
+    statements that follow them up to the next label."""
+
+    labels: tuple[Expr | None, ...]
+    body: tuple[Stmt, ...]
+    span: Span | None = _span()
+
+
+class Switch(Stmt):
+    """`switch (selector) { case c: ... default: ... }`, grouped into `SwitchCase`s."""
+
+    selector: Expr
+    cases: tuple[SwitchCase, ...]
     attributes: tuple[Attribute, ...] = ()
     span: Span | None = _span()
 

@@ -23,9 +23,11 @@ import re
 from hlslc.diagnostics import Diagnostics
 from hlslc.front import ast
 from hlslc.front.lexer import Token
+from hlslc.front.stages import GS_PRIMITIVES, STAGE_TYPES
 from hlslc.source import OriginMap, Span
 
 NESTING_LIMIT = 256
+_STRING_PART = re.compile(r'"([^"\n]*)"')  # the parts of a (possibly adjacent) string literal
 
 # --- type names the lexer must know ----------------------------------------------------------
 
@@ -125,6 +127,7 @@ class TypeNames:
         bracket_after = st.bracket_after
         prev = prev2 = None
         typedef_depth = -1  # bracket depth of a `typedef` whose name is still to come
+        decl_parens: list[bool] = []  # per open bracket: a function declaration's parameters
         for tok in stream:
             t = tok.type
             if t == "IDENT":
@@ -133,8 +136,11 @@ class TypeNames:
                     user_types.add(v)  # known from here on: `struct S` ... `S s;`
                 elif prev == "DOT" or prev in _NAMES_A_BLOCK:
                     pass  # a member or swizzle, or `cbuffer ConstantBuffer`: never a type
-                elif v in BUILTIN_TYPES or v in user_types:
+                elif v in BUILTIN_TYPES or v in user_types or v in STAGE_TYPES:
                     tok.type = "TYPE_NAME"
+                elif v in GS_PRIMITIVES and prev in ("LPAR", "COMMA") and decl_parens \
+                        and decl_parens[-1]:
+                    tok.type = "PRIMITIVE"  # `void GS(point V v[1], ...)` (front.stages)
                 elif v in RESOURCE_TYPES:
                     tok.type = "RESOURCE_TYPE"
                 elif v in RESERVED:
@@ -145,12 +151,17 @@ class TypeNames:
             elif t in OPENERS:
                 brackets.append(tok)
                 bracket_after.append(prev)
+                # a function declaration's parameter list: `TYPE NAME (`
+                decl_parens.append(t == "LPAR" and prev == "IDENT"
+                                   and prev2 in ("TYPE_NAME", "RESOURCE_TYPE"))
                 if len(brackets) > NESTING_LIMIT:
                     raise TooDeep(tok.start_pos, 1)
             elif t in _CLOSERS:
                 if brackets:
                     brackets.pop()
                     bracket_after.pop()
+                if decl_parens:
+                    decl_parens.pop()
             elif t == "TYPEDEF":
                 typedef_depth = len(brackets)
             if prev is None or prev in ("SEMI", "LBRACE", "RBRACE") or (
@@ -274,8 +285,12 @@ class Builder:
         return self._mk(ast.Pragma, tok, tok, name, args)
 
     def struct_decl(self, children):
-        kw, name, *fields, semi = children
-        return self._mk(ast.StructDecl, kw, semi, name.value, tuple(fields))
+        mods, kw, name, *parts, semi = children
+        fields = tuple(p for p in parts if type(p) is ast.VarDecl)
+        methods = tuple(p for p in parts if type(p) is ast.FunctionDecl)
+        decls = tuple(p for p in parts if type(p) is ast.Declarator)
+        return self._mk(ast.StructDecl, mods or kw, semi, name.value if name is not None else "",
+                        fields, methods, decls, tuple(m.value for m in mods) if mods else ())
 
     def cbuffer_decl(self, children):
         kw, name, reg, *members, rbrace = children
@@ -295,19 +310,30 @@ class Builder:
     def declarator(self, children):
         name, *parts, init = children
         dims = []
-        semantic = packoffset = register = None
+        semantic = packoffset = register = space = None
+        state = ()
         for p in parts:
-            if p.kind == "dim":
+            if p.kind == "state":
+                state = p.value
+            elif p.kind == "dim":
                 dims.append(p.value)
             elif p.kind == "semantic":
                 semantic = p.value
             elif p.kind == "packoffset":
                 packoffset = p.value
             else:
-                register = p.value[0]
+                register, space = p.value
         last = init if init is not None else (parts[-1] if parts else name)
         return self._mk(ast.Declarator, name, last, name.value, tuple(dims), semantic,
-                        packoffset, register, init)
+                        packoffset, register, init, space, state)
+
+    def state_block(self, children):
+        lbrace, *items, rbrace = children
+        return _Part("state", tuple(items), lbrace.start_pos, rbrace.end_pos)
+
+    def state_assign(self, children):
+        name, value, _semi = children
+        return (name.value, value)
 
     def dim(self, children):
         lsqb, expr, rsqb = children
@@ -345,15 +371,20 @@ class Builder:
         )
 
     def params(self, children):
+        if len(children) == 1:
+            p = children[0]
+            if p.type.name == "void" and not p.type.args and not p.name and not p.modifiers \
+                    and not p.dims and p.semantic is None and p.default is None:
+                return []  # `f(void)`: no parameters
         return children
 
     def param(self, children):
         mods, typ, name, *dims, semantic, default = children
-        last = default or semantic or (dims[-1] if dims else name)
+        last = default or semantic or (dims[-1] if dims else name or typ)
         return self._mk(
             ast.Param, mods or typ, last,
             tuple(m.value for m in mods) if mods else (),
-            typ, name.value, tuple(d.value for d in dims),
+            typ, name.value if name is not None else "", tuple(d.value for d in dims),
             semantic.value if semantic is not None else None,
             default,
         )
@@ -376,8 +407,10 @@ class Builder:
                 values.append(a.name)  # a name: the checker resolves constants
             elif isinstance(a, _Node):
                 values.append(a)  # a constant expression, folded by the checker
+            elif a.value.startswith('"'):  # a string literal, with its quotes; adjacent
+                values.append('"' + "".join(_STRING_PART.findall(a.value)) + '"')  # joined
             else:
-                values.append(a.value)  # a string literal with its quotes, or a type name
+                values.append(a.value)  # a type name
         return self._mk(ast.Attribute, lsqb, rsqb, name.value, tuple(values))
 
     def type(self, children):
@@ -391,6 +424,13 @@ class Builder:
             return self._leaf(ast.TypeRef, name, name.value, ())
         last = children[-1] if children[-1] is not None else name
         return self._mk(ast.TypeRef, name, last, name.value, tuple(args))
+
+    def unsigned_type(self, children):
+        """`unsigned int` is `uint` (and `unsigned int3` is `uint3`), as in FXC and DXC."""
+        unsigned, name = children
+        v = name.value
+        mapped = "u" + v if v.startswith("int") else f"unsigned {v}"
+        return self._mk(ast.TypeRef, unsigned, name, mapped, ())
 
     # -- statements --
 
@@ -417,6 +457,47 @@ class Builder:
         attrs, kw, body, _while, cond, semi = children
         return self._mk(ast.DoWhile, attrs or kw, semi, body, cond,
                         tuple(attrs) if attrs else ())
+
+    def switch_stmt(self, children):
+        attrs, kw, selector, *items, rbrace = children
+        cases: list[ast.SwitchCase] = []
+        labels: list = []  # pending labels (parts) of the group being read
+        body: list[ast.Stmt] = []
+        first = last = None
+
+        def close():
+            if labels:
+                cases.append(self._mk(ast.SwitchCase, first, last or labels[-1],
+                                      tuple(p.value for p in labels), tuple(body)))
+
+        for item in items:
+            if isinstance(item, _Part):
+                if body:
+                    close()
+                    labels.clear()
+                    body.clear()
+                    last = None
+                if not labels:
+                    first = item
+                labels.append(item)
+            elif not labels:
+                st = self.state
+                raise st.diags.fatal("statement in a switch before its first 'case' label",
+                                     item.span)
+            else:
+                body.append(item)
+                last = item
+        close()
+        return self._mk(ast.Switch, attrs or kw, rbrace, selector, tuple(cases),
+                        tuple(attrs) if attrs else ())
+
+    def case_label(self, children):
+        kw, value = children
+        return _Part("case", value, kw.start_pos, self._end(value))
+
+    def default_label(self, children):
+        kw = children[0]
+        return _Part("default", None, kw.start_pos, kw.end_pos)
 
     def decl_stmt(self, children):
         decl = children[0]

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import re
 
-from hlslc.front import ast
+from hlslc.front import ast, compute, resources, stages
 from hlslc.front.convert import (
     ERROR_TYPE,
     coerce,
@@ -32,6 +32,7 @@ from hlslc.front.convert import (
 )
 from hlslc.front.init_list import filled
 from hlslc.front.intrinsic_resolve import resolve_intrinsic
+from hlslc.front.language import SPECIAL_CALLS, FieldSym
 from hlslc.front.scope import FuncInfo, FuncSym, ResourceSym, TypeSym, VarSym
 from hlslc.ir import nodes as ir
 from hlslc.ir.intrinsics import lookup as lookup_intrinsic
@@ -49,6 +50,7 @@ from hlslc.ir.types import (
     builtin_type,
     component_count,
     is_numeric,
+    is_resource,
     scalar,
     scalar_of,
     vector,
@@ -58,7 +60,7 @@ from hlslc.source import Span
 
 _INF = float("inf")  # math.isinf without importing math (a shared library) in every compile
 
-RESOURCE_ERROR = "textures and samplers are not supported yet"
+RESOURCE_ERROR = "this use of a texture, sampler or buffer object is not supported"
 
 _ARITH = ("+", "-", "*", "/", "%")
 _BITWISE = ("&", "|", "^", "<<", ">>")
@@ -184,6 +186,8 @@ class ExprLowering:
         sym = self.scope.lookup(node.name)
         if isinstance(sym, VarSym):
             return ir.Load(sym.var, node.span)
+        if isinstance(sym, FieldSym):  # a field inside a member function (front.language)
+            return self.field_ref(sym, node.span)
         if sym is None:
             if node.name not in self._undeclared:
                 self._undeclared[node.name] = True
@@ -372,6 +376,8 @@ class ExprLowering:
         if not isinstance(e, ir.Load):
             return "expression is not assignable"
         var = e.var
+        if var.kind is ir.VarKind.RESOURCE and (var.const or e is target):
+            return f"cannot assign to '{var.name}': it is a read-only resource"
         if var.kind is ir.VarKind.UNIFORM:
             what = "uniforms" if var.cbuffer == "$Globals" else "cbuffer members"
             return f"cannot assign to '{var.name}': {what} are read-only"
@@ -523,6 +529,11 @@ class ExprLowering:
     # --- calls --------------------------------------------------------------------------------
 
     def _x_MethodCall(self, node: ast.MethodCall) -> ir.Expr:
+        if resources.is_resource_base(self, node.base):
+            return resources.method_call(self, node)
+        method = self.struct_method_call(node)  # front.language: struct member functions
+        if method is not None:
+            return method
         self.diags.error(RESOURCE_ERROR, node.base.span or node.span)
         return error_expr(node.span)
 
@@ -550,11 +561,19 @@ class ExprLowering:
             self.diags.error(f"called object '{callee}' of type '{sym.var.type}' is not a "
                              "function", where)
             return error_expr(node.span)
+        if callee in SPECIAL_CALLS:  # front.language: frexp, modf, select, noise
+            return self.special_call(callee, node)
+        if callee in compute.CALLS:  # barriers and atomics: statements (front.compute)
+            return compute.call(self, callee, node, want_result, where)
         defn = lookup_intrinsic(callee)
+        if callee in resources.FREE_FUNCTIONS:  # clip, ddx...: pixel-shader operations
+            return resources.free_call(self, callee, node, want_result, defn)
         if defn is None:
             if callee not in self._undeclared:
                 self._undeclared[callee] = True
-                self.diags.error(f"use of undeclared identifier '{callee}'", where)
+                other = self.stage_only.get(callee)  # front.stages: set-aside HS/DS/GS code
+                self.diags.error(stages.stage_only_call(callee, *other) if other else
+                                 f"use of undeclared identifier '{callee}'", where)
             return error_expr(node.span)
         args = [self.expr(a) for a in node.args]
         literal = [self.is_literal(a) for a in args]
@@ -677,6 +696,8 @@ class ExprLowering:
         t = base.type
         name = node.name
         span = node.span
+        if is_resource(t):  # `tex.Length` (front.resources)
+            return resources.member(self, base, name, node)
         if isinstance(t, Struct):
             f = t.field(name)
             if f is None:
@@ -758,6 +779,8 @@ class ExprLowering:
             elem, length = t.scalar, t.size
         elif isinstance(t, Matrix):
             elem, length = t.row_type, t.rows
+        elif is_resource(t):
+            return resources.index(self, base, index, node)
         else:
             self.diags.error(f"cannot index a value of type '{t}'", node.base.span or span)
             return error_expr(span)

@@ -39,7 +39,7 @@ from hlslc.ir.types import (
 )
 from hlslc.source import Span
 
-_UNIFIED = ("T", "Tf", "V", "Vf", "M", "Mf")
+_UNIFIED = ("T", "Tf", "V", "Vf", "M", "Mf", "Tb", "Ti", "Tu")
 _FIXED = {"f": scalar(ScalarKind.FLOAT), "f3": vector(ScalarKind.FLOAT, 3),
           "f4": vector(ScalarKind.FLOAT, 4)}  # exact types; other kinds and sizes convert
 
@@ -103,6 +103,19 @@ def resolve_intrinsic(defn: IntrinsicDef, args: list[ir.Expr], literal: list[boo
         kind = ScalarKind.FLOAT
     elif kind is ScalarKind.BOOL:
         kind = ScalarKind.INT
+    # Bit patterns (R3): Tu is uint; Ti an integer (others become uint); Tb a 32-bit kind.
+    pats = {defn.params[i] for i in group}
+    if "Tu" in pats or ("Ti" in pats and not kind.is_integer):
+        kind = ScalarKind.UINT
+    elif "Tb" in pats:
+        if kind is ScalarKind.DOUBLE:
+            diags.error(f"'{name}' of a double is not supported (only the 32-bit kinds)", span)
+            return error_expr(span)
+        if kind is ScalarKind.HALF:
+            kind = ScalarKind.FLOAT
+    if name == "fma" and kind is not ScalarKind.DOUBLE:
+        diags.error("'fma' is defined for double only; use 'mad' for float", span)
+        return error_expr(span)
     unified = with_shape(kind, shape)
     if name == "determinant" and isinstance(unified, Matrix) and unified.rows != unified.cols:
         diags.error(f"no matching intrinsic 'determinant': expects a square matrix, "
@@ -132,6 +145,11 @@ def _result_type(pattern: str, unified: Type, kind: ScalarKind) -> Type:
         return with_scalar(unified, ScalarKind.BOOL)
     if pattern == "I":
         return with_scalar(unified, ScalarKind.INT)
+    if pattern == "i4":
+        return vector(ScalarKind.INT, 4)
+    if pattern in ("U", "F", "D"):
+        kinds = {"U": ScalarKind.UINT, "F": ScalarKind.FLOAT, "D": ScalarKind.DOUBLE}
+        return with_scalar(unified, kinds[pattern])
     if pattern == "S":
         return scalar(kind)
     if pattern == "bool":

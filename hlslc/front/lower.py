@@ -27,12 +27,14 @@ import re
 import sys
 
 from hlslc.diagnostics import Diagnostics, Label
-from hlslc.front import ast
+from hlslc.front import ast, compute, loop_scope, resources, stages
 from hlslc.front.build import RESOURCE_TYPES
 from hlslc.front.convert import ERROR_TYPE, coerce, const_value, error_expr, is_error
-from hlslc.front.expr import RESOURCE_ERROR, ExprLowering, word_span
+from hlslc.front.expr import ExprLowering, word_span
 from hlslc.front.init_list import flatten_items, redistribute
-from hlslc.front.scope import FuncInfo, FuncSym, ResourceSym, Scope, TypeSym, VarSym
+from hlslc.front.language import LanguageLowering
+from hlslc.front.scope import FuncInfo, FuncSym, Scope, TypeSym, VarSym
+from hlslc.front.statements_switch import SwitchLowering
 from hlslc.ir import nodes as ir
 from hlslc.ir.types import (
     VOID,
@@ -75,7 +77,7 @@ def lower(tu: ast.TranslationUnit, diags: Diagnostics, *, entry: str | None, sta
         sys.setrecursionlimit(old)
 
 
-class _Lowerer(ExprLowering):
+class _Lowerer(SwitchLowering, LanguageLowering, ExprLowering):
     def __init__(self, diags: Diagnostics, entry: str | None, stage: str | None,
                  default_major: str) -> None:
         self.diags = diags
@@ -97,6 +99,10 @@ class _Lowerer(ExprLowering):
         self._lits: dict[int, ir.Expr] = {}
         self._undeclared: dict[str, bool] = {}
         self.first_span: Span | None = None
+        # hull/domain/geometry functions set aside (front.stages): name -> (stage, why)
+        self.stage_only: dict[str, tuple[str, str]] = {}
+        self.stage_only_at: dict[str, Span | None] = {}
+        self._leaked_loop_vars: set[ir.Var] = set()  # front.loop_scope
 
     # --- the translation unit -----------------------------------------------------------------
 
@@ -119,6 +125,8 @@ class _Lowerer(ExprLowering):
                 handler(decl)
         self.check_call_graph()
         entry_sig = self.check_entry()
+        resources.check_stages(self, entry_sig)
+        compute.check_stages(self, entry_sig)
         functions = [ir.Function(f.sig, f.body) for f in self.functions if f.body is not None]
         cbuffers = list(self.cbuffers)
         if self.implicit_uniforms:
@@ -131,6 +139,7 @@ class _Lowerer(ExprLowering):
             entry=entry_sig,
             stage=self.stage if entry_sig is not None else None,
             default_major=self.default_major,
+            resources=tuple(resources.resources(self)),
         )
 
     # --- types --------------------------------------------------------------------------------
@@ -139,6 +148,8 @@ class _Lowerer(ExprLowering):
         name = tref.name
         if tref.args and name in ("vector", "matrix"):
             return self._template_type(tref)
+        if name.startswith("min1"):
+            name = self.min_precision(name, tref.span)  # front.language: widened to 32 bits
         t = builtin_type(_SIZED_SCALARS.get(name, name))
         if t is None:
             if name in ("int64_t", "uint64_t"):
@@ -154,13 +165,15 @@ class _Lowerer(ExprLowering):
                 self.diags.error("'void' is not a type for a value", tref.span)
                 return ERROR_TYPE
             elif name in RESOURCE_TYPES:
-                self.diags.error(RESOURCE_ERROR, tref.span)
+                return resources.resource_type(self, tref)
+            elif name in stages.STAGE_TYPES:
+                self.diags.error(stages.stage_type_use(name), tref.span)
                 return ERROR_TYPE
             else:
                 sym = self.scope.lookup(name)
                 if isinstance(sym, TypeSym):
                     if sym.has_resource:
-                        self.diags.error(RESOURCE_ERROR, tref.span)
+                        self.diags.error(resources.STRUCT_ERROR, tref.span)
                         return ERROR_TYPE
                     return sym.type
                 self.diags.error(f"unknown type name '{name}'", tref.span)
@@ -270,7 +283,7 @@ class _Lowerer(ExprLowering):
 
     def redefinition(self, scope: Scope, name: str, span: Span | None) -> bool:
         prev = scope.local(name)
-        if prev is None:
+        if prev is None or loop_scope.is_leaked(self, prev):
             return False
         labels = [Label(word_span(prev.span, name), "previous definition is here")] \
             if prev.span else []
@@ -309,17 +322,18 @@ class _Lowerer(ExprLowering):
                     continue
                 seen[d.name] = d.span
                 fields.append(Field(d.name, t, d.semantic, self.major_for(vd.modifiers, t)))
-        st = Struct(decl.name, tuple(fields))
-        if self.redefinition(self.globals_scope, decl.name, decl.span):
+        scope = self.scope if self.fn is not None else self.globals_scope  # a local struct
+        decl, name = self.struct_name(decl)  # front.language: anonymous and local structs
+        st = Struct(name, tuple(fields))
+        if self.redefinition(scope, decl.name, decl.span):
             return
-        self.globals_scope.define(decl.name, TypeSym(st, decl.span, has_resource))
+        scope.define(decl.name, TypeSym(st, decl.span, has_resource))
         if not has_resource:
             self.structs.append(st)
+        self.struct_extras(decl, st)
 
     def resource_decl(self, decl: ast.ResourceDecl) -> None:
-        for d in decl.declarators:
-            if not self.redefinition(self.globals_scope, d.name, d.span):
-                self.globals_scope.define(d.name, ResourceSym(decl.kind, d.span))
+        resources.declare(self, decl)
 
     def _uniform(self, vd: ast.VarDecl, d: ast.Declarator, cbuffer: str) -> ir.Var | None:
         t = self.with_dims(self.resolve_type(vd.type), d.dims, None, d.span)
@@ -371,8 +385,8 @@ class _Lowerer(ExprLowering):
                 register = int(m.group(1))
         members: list[ir.Var] = []
         for vd in decl.members:
-            if isinstance(vd, ast.ResourceDecl):
-                self.diags.error(RESOURCE_ERROR, vd.span)
+            if isinstance(vd, ast.ResourceDecl) or vd.type.name in RESOURCE_TYPES:
+                resources.declare(self, vd)  # D3D: a global, whatever the cbuffer
                 continue
             for d in vd.declarators:
                 var = self._uniform(vd, d, decl.name)
@@ -381,6 +395,9 @@ class _Lowerer(ExprLowering):
         self.cbuffers.append(ir.CBuffer(decl.name, register, tuple(members), decl.span))
 
     def global_decl(self, vd: ast.VarDecl) -> None:
+        if "groupshared" in vd.modifiers:
+            compute.groupshared_decl(self, vd)  # front.compute
+            return
         if "static" not in vd.modifiers:
             for d in vd.declarators:
                 if d.init is not None:
@@ -429,7 +446,8 @@ class _Lowerer(ExprLowering):
             if isinstance(t, _Unsized):
                 self.diags.error("a parameter array needs a size", p.span)
                 t = ERROR_TYPE
-            var = ir.Var(p.name, t, ir.VarKind.PARAM, const="const" in mods,
+            var = ir.Var(p.name or f"_unnamed{len(params)}", t, ir.VarKind.PARAM,
+                         const="const" in mods,
                          major=self.major_for(mods, t), semantic=p.semantic, span=p.span)
             params.append(ir.Param(var, direction, p.semantic))
             default = None
@@ -444,6 +462,12 @@ class _Lowerer(ExprLowering):
         return params, defaults
 
     def function_decl(self, decl: ast.FunctionDecl) -> None:
+        other = stages.stage_only(decl)
+        if other is not None:  # hull/domain/geometry code: set aside, an error only if used
+            if decl.name not in self.stage_only:
+                self.stage_only[decl.name] = other
+                self.stage_only_at[decl.name] = word_span(decl.span, decl.name)
+            return
         ret = self.resolve_type(decl.return_type, allow_void=True)
         params, defaults = self._params(decl)
         if ret is ERROR_TYPE or any(p.var.type is ERROR_TYPE for p in params):
@@ -499,8 +523,10 @@ class _Lowerer(ExprLowering):
         self.fn = info
         self._undeclared = {}
         self._lits = {}
-        self.scope = Scope(self.globals_scope)
+        self.scope = Scope(self.method_scope(info.sig.params) or self.globals_scope)
         for name, p, ap in zip(names, info.sig.params, decl.params, strict=True):
+            if not name:
+                continue  # an unnamed parameter: nothing can read it
             if not self.redefinition(self.scope, name, ap.span):
                 self.scope.define(name, VarSym(p.var, ap.span))
         self._report_return = report_return
@@ -513,7 +539,8 @@ class _Lowerer(ExprLowering):
                 and self.diags.error_count == errors_before:
             self.diags.error(f"not all control paths of '{decl.name}' return a value",
                              word_span(decl.span, decl.name))
-        info.body = ir.Block(tuple(out), decl.body.span)
+        info.body = loop_scope.hoist_used(ir.Block(tuple(out), decl.body.span),
+                                          self._leaked_loop_vars)
         self.scope = self.globals_scope
         self.fn = None
 
@@ -553,7 +580,7 @@ class _Lowerer(ExprLowering):
     def _s_DeclStmt(self, s: ast.DeclStmt, out) -> None:
         vd = s.decl
         if vd.type.name in RESOURCE_TYPES:
-            self.diags.error(RESOURCE_ERROR, vd.span)
+            resources.local_error(self, vd)
             return
         base = self.resolve_type(vd.type)
         const = "const" in vd.modifiers
@@ -642,6 +669,7 @@ class _Lowerer(ExprLowering):
         if s.init is not None:
             self.stmt(s.init, init_stmts)
         self._loop(s, init_stmts, s.cond, s.step, s.body, True, out)
+        loop_scope.leak(self, self.scope, saved)  # FXC: the init variable outlives the loop
         self.scope = saved
 
     def _s_While(self, s: ast.While, out) -> None:
@@ -657,10 +685,8 @@ class _Lowerer(ExprLowering):
         out.append(ir.Break(s.span))
 
     def _s_Continue(self, s, out) -> None:
-        if self.loop_depth == 0:
+        if not self.emit_continue(s.span, out):  # statements_switch: a loop or a switch's
             self.diags.error("'continue' outside of a loop", word_span(s.span, "continue"))
-            return
-        out.append(ir.Continue(s.span))
 
     def _s_Discard(self, s, out) -> None:
         out.append(ir.Discard(s.span))
@@ -729,6 +755,10 @@ class _Lowerer(ExprLowering):
         if self.entry is None:
             return None
         sym = self.globals_scope.local(self.entry)
+        if sym is None and self.entry in self.stage_only:
+            self.diags.error(stages.unsupported_entry(self.entry, self.stage_only[self.entry][0]),
+                             self.stage_only_at[self.entry])
+            return None
         infos = [o for o in sym.overloads if o.body is not None] \
             if isinstance(sym, FuncSym) else []
         if not infos:

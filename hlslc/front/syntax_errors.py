@@ -124,7 +124,8 @@ def syntax_error(state: State, exc: UnexpectedInput) -> CompileError:
                               f"to match this '{opener.value}'")])
 
     # After `}` only a struct definition needs ';' (then ';' is the one thing expected).
-    struct_end = prev is not None and prev.type == "RBRACE" and expected == {"SEMI"}
+    # (or a declarator: `struct { ... } s;`)
+    struct_end = prev is not None and prev.type == "RBRACE" and expected - {"IDENT"} == {"SEMI"}
     after_stmt = prev is not None and prev.type in ("SEMI", "LBRACE", "RBRACE")
     if "SEMI" in expected and prev is not None and (
             (tok is not state.stmt_first and not after_stmt) or struct_end):

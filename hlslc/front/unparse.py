@@ -144,7 +144,9 @@ def _declarator(d: ast.Declarator) -> str:
         reg, comp = d.packoffset
         out += f" : packoffset({reg}{'.' + comp if comp else ''})"
     if d.register is not None:
-        out += f" : register({d.register})"
+        out += f" : register({d.register}{', ' + d.space if d.space else ''})"
+    if d.state:
+        out += " { " + " ".join(f"{k} = {expr(v)};" for k, v in d.state) + " }"
     if d.init is not None:
         out += f" = {_init(d.init)}"
     return out
@@ -172,7 +174,8 @@ def _attr_arg(x) -> str:
 
 
 def _param(p: ast.Param) -> str:
-    out = "".join(m + " " for m in p.modifiers) + f"{type_ref(p.type)} {p.name}{_dims(p.dims)}"
+    name = f" {p.name}" if p.name else ""  # an unnamed parameter
+    out = "".join(m + " " for m in p.modifiers) + f"{type_ref(p.type)}{name}{_dims(p.dims)}"
     if p.semantic is not None:
         out += f" : {p.semantic}"
     if p.default is not None:
@@ -187,8 +190,12 @@ def _decl(d: ast.Node, indent: int = 0) -> str:
     if isinstance(d, ast.ResourceDecl):
         return pad + _var_decl(ast.VarDecl((), ast.TypeRef(d.kind, d.template), d.declarators))
     if isinstance(d, ast.StructDecl):
-        body = "".join(f"    {_var_decl(f)}\n" for f in d.fields)
-        return f"struct {d.name}\n{{\n{body}}};"
+        body = "".join(f"{pad}    {_var_decl(f)}\n" for f in d.fields)
+        body += "".join(_decl(m, indent + 1) + "\n" for m in d.methods)
+        mods = "".join(m + " " for m in d.modifiers)
+        name = f" {d.name}" if d.name else ""
+        decls = ", ".join(_declarator(x) for x in d.declarators)
+        return f"{pad}{mods}struct{name}\n{pad}{{\n{body}{pad}}}{' ' + decls if decls else ''};"
     if isinstance(d, ast.CBufferDecl):
         reg = f" : register({d.register})" if d.register is not None else ""
         body = "".join(f"    {_var_decl(m)}\n" for m in d.members)
@@ -198,14 +205,14 @@ def _decl(d: ast.Node, indent: int = 0) -> str:
     if isinstance(d, ast.Pragma):
         return f"#pragma {d.name}({', '.join(d.args)})"
     if isinstance(d, ast.FunctionDecl):
-        head = _attrs(d.attributes) + ("\n" if d.attributes else "")
+        head = pad + _attrs(d.attributes) + ("\n" + pad if d.attributes else "")
         head += "".join(m + " " for m in d.modifiers)
         head += f"{type_ref(d.return_type)} {d.name}({', '.join(_param(p) for p in d.params)})"
         if d.semantic is not None:
             head += f" : {d.semantic}"
         if d.body is None:
             return head + ";"
-        return head + "\n" + "\n".join(_stmt(d.body, 0))
+        return head + "\n" + "\n".join(_stmt(d.body, indent))
     raise TypeError(f"unparse: not a declaration: {type(d).__name__}")
 
 
@@ -224,6 +231,16 @@ def _stmt(s: ast.Stmt, indent: int) -> list[str]:
         return lines + [pad + "}"]
     if isinstance(s, ast.DeclStmt):
         return [pad + _var_decl(s.decl)]
+    if isinstance(s, ast.StructDecl):  # a local struct
+        return _decl(s, indent).split("\n")
+    if isinstance(s, ast.Switch):
+        lines = [f"{lead}switch ({expr(s.selector)})", pad + "{"]
+        for case in s.cases:
+            for label in case.labels:
+                lines.append(pad + ("default:" if label is None else f"case {expr(label)}:"))
+            for x in case.body:
+                lines += _stmt(x, indent + 1)
+        return lines + [pad + "}"]
     if isinstance(s, ast.ExprStmt):
         return [pad + expr(s.expr) + ";"]
     if isinstance(s, ast.EmptyStmt):

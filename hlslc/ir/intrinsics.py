@@ -48,7 +48,8 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
-from hlslc.ir.types import Matrix, ScalarKind, Vector, scalar_of
+from hlslc.ir import nodes as ir
+from hlslc.ir.types import Matrix, ScalarKind, Vector, scalar_of, with_scalar
 from hlslc.record import Record
 
 INT_MIN, INT_MAX, UINT_MAX = -(1 << 31), (1 << 31) - 1, (1 << 32) - 1
@@ -329,7 +330,7 @@ INTRINSICS: dict[str, IntrinsicDef] = {row.name: row for row in _ROWS}
 
 
 def lookup(name: str) -> IntrinsicDef | None:
-    return INTRINSICS.get(name)
+    return INTRINSICS.get(name) or QUAD_INTRINSICS.get(name)  # (defined further down)
 
 
 # --- D3D operator rules ----------------------------------------------------------------------
@@ -415,6 +416,272 @@ PRIMITIVES: dict[str, IntrinsicDef] = {d.name: d for d in [
 ]}
 
 
+# --- resource methods and pixel-quad intrinsics (R1: textures, samplers, buffers) -----------
+# Screen-space derivatives are intrinsics HLSL calls by name (`lookup` finds them), but not
+# per-lane functions: their value needs the other lanes of a 2x2 pixel quad, so they are kept
+# out of INTRINSICS, whose rows the per-lane tests (test_legalize, the conformance suite's
+# intrinsic cases) run one lane at a time; tests/test_resources_glsl.py renders them instead.
+# Pixel shaders only (the front end checks the stage of the entry that reaches them).
+# `clip(x)` is no row: the front end lowers it to `if (any(x < 0)) discard;`.
+QUAD_INTRINSICS: dict[str, IntrinsicDef] = {d.name: d for d in [
+    _row("ddx", "Tf", "T", "d/dx of the value across the 2x2 pixel quad (coarse or fine)"),
+    _row("ddy", "Tf", "T", "d/dy (along SV_Position.y) across the 2x2 pixel quad"),
+    _row("ddx_coarse", "Tf", "T", "d/dx, one value per 2x2 quad"),
+    _row("ddy_coarse", "Tf", "T", "d/dy, one value per 2x2 quad"),
+    _row("ddx_fine", "Tf", "T", "d/dx within the pixel's row of the quad"),
+    _row("ddy_fine", "Tf", "T", "d/dy within the pixel's column of the quad"),
+    _row("fwidth", "Tf", "T", "abs(ddx(x)) + abs(ddy(x))", _bound(
+        lambda b, x: b.bin("+", b.call("abs", b.call("ddx", x)),
+                           b.call("abs", b.call("ddy", x))))),
+]}
+
+# Methods of texture, sampler and buffer objects (`t.Sample(s, uv)`): not callable by name
+# from HLSL (`lookup` does not find them), resolved by `front.resources`, and primitive for
+# every backend (each declares them all).  The first operand is the resource (Load of a
+# RESOURCE var, or an Index of an array of them); `[offset]` is an optional trailing constant
+# int texel offset.  The operand order, types and results are the contract on the board and in
+# docs/glsl.md ("Textures"): `R` resource, `S` sampler, `C` float coordinate, `I` int vector.
+RESOURCE_METHODS: dict[str, IntrinsicDef] = {d.name: d for d in [
+    _row("Sample", "R S C [O]", "*", "filtered sample, LOD from derivatives (PS only)"),
+    _row("SampleBias", "R S C f [O]", "*", "as Sample with the LOD biased (PS only)"),
+    _row("SampleLevel", "R S C f [O]", "*", "filtered sample at an explicit LOD"),
+    _row("SampleGrad", "R S C G G [O]", "*", "filtered sample, LOD from the given gradients"),
+    _row("SampleCmp", "R S C f [O]", "f", "comparison-filtered sample (PS only)"),
+    _row("SampleCmpLevelZero", "R S C f [O]", "f", "comparison-filtered sample at LOD 0"),
+    _row("Gather", "R S C [O]", "*", "the red channel of the 4 texels bilinear filtering reads"),
+    _row("GatherGreen", "R S C [O]", "*", "as Gather, the green channel"),
+    _row("GatherBlue", "R S C [O]", "*", "as Gather, the blue channel"),
+    _row("GatherAlpha", "R S C [O]", "*", "as Gather, the alpha channel"),
+    _row("GatherCmp", "R S C f [O]", "f4", "the 4 comparison results (0 or 1) of those texels"),
+    _row("CalculateLevelOfDetail", "R S C", "f", "the LOD Sample would use, clamped (PS only)"),
+    _row("CalculateLevelOfDetailUnclamped", "R S C", "f", "that LOD before clamping (PS only)"),
+    _row("Load", "R I [O]", "*", "one texel: coord = texel, array layer, then mip (not RW)"),
+    _row("LoadMS", "R I i [O]", "*", "one sample of a multisample texel"),
+    _row("LoadBytes", "R u", "*", "1-4 uint words of a ByteAddressBuffer at a byte address"),
+    _row("TextureSize", "R [u]", "*", "width[, height][, depth | elements] at a mip (uint)"),
+    _row("TextureLevels", "R", "u", "number of mip levels (uint)"),
+    _row("TextureSamples", "R", "u", "samples per texel of a multisample texture (uint)"),
+    _row("BufferLength", "R", "u", "elements of a buffer; bytes of a ByteAddressBuffer"),
+]}
+
+
+# --- bits, half floats, frexp/modf, select and colours (R3: the HLSL real code uses) ---------
+# All but two are expansions over integer IR, so NumPy and GLSL share the formulas (and are
+# bit-exact against each other); the two primitives are the bit casts float <-> uint.
+# `frexp`/`modf` have an `out` operand: the front end (`front.language`) lowers each call to
+# two pure intrinsics here, `frexp_exp`/`frexp_mant` and `modf_int`/`modf_frac`.
+
+def _u(b, x, value):
+    return b.lit(b.conv(x, ScalarKind.UINT) if _kind(x) is not ScalarKind.UINT else x, value)
+
+
+def _asuint(b, args, t):
+    (x,) = args
+    k = _kind(x)
+    if k is ScalarKind.UINT:
+        return x
+    if k is ScalarKind.FLOAT:
+        return b.call("raw_asuint", x, type=t)
+    return b.conv(x, ScalarKind.UINT)  # int and bool: the same bits (two's complement)
+
+
+def _asint(b, args, t):
+    (x,) = args
+    return b.conv(_asuint(b, args, with_scalar(x.type, ScalarKind.UINT)), ScalarKind.INT)
+
+
+def _asfloat(b, args, t):
+    (x,) = args
+    if _kind(x) is ScalarKind.FLOAT:
+        return x
+    u = x if _kind(x) is ScalarKind.UINT else b.conv(x, ScalarKind.UINT)
+    return b.call("raw_asfloat", u, type=t)
+
+
+def _popcount(b, v):
+    """Set bits of a uint value (SWAR: pairs, nibbles, bytes, then a multiply sums bytes)."""
+    v = b.let(v, "v")
+    v = b.let(b.bin("-", v, b.bin("&", b.bin(">>", v, _u(b, v, 1)), _u(b, v, 0x55555555))), "p")
+    m3 = _u(b, v, 0x33333333)
+    v = b.let(b.bin("+", b.bin("&", v, m3), b.bin("&", b.bin(">>", v, _u(b, v, 2)), m3)), "q")
+    v = b.bin("&", b.bin("+", v, b.bin(">>", v, _u(b, v, 4))), _u(b, v, 0x0F0F0F0F))
+    return b.bin(">>", b.bin("*", v, _u(b, v, 0x01010101)), _u(b, v, 24))
+
+
+def _countbits(b, args, t):
+    (x,) = args
+    return _popcount(b, x if _kind(x) is ScalarKind.UINT else b.conv(x, ScalarKind.UINT))
+
+
+def _reversebits(b, args, t):
+    (x,) = args
+    k = _kind(x)
+    v = x if k is ScalarKind.UINT else b.conv(x, ScalarKind.UINT)
+    for shift, mask in ((1, 0x55555555), (2, 0x33333333), (4, 0x0F0F0F0F), (8, 0x00FF00FF)):
+        v = b.let(v, "v")
+        m = _u(b, v, mask)
+        s = _u(b, v, shift)
+        v = b.bin("|", b.bin("&", b.bin(">>", v, s), m), b.bin("<<", b.bin("&", v, m), s))
+    v = b.let(v, "v")
+    v = b.bin("|", b.bin(">>", v, _u(b, v, 16)), b.bin("<<", v, _u(b, v, 16)))
+    return v if k is ScalarKind.UINT else b.conv(v, k)
+
+
+def _firstbithigh(b, args, t):
+    # The index (from bit 0) of the highest set bit; for int, of the highest bit that differs
+    # from the sign bit (so -1 and 0 both have none); none: 0xFFFFFFFF (-1 for int).  Smear
+    # the top bit down, count: countbits(smear) - 1, which is 0xFFFFFFFF for 0.
+    (x,) = args
+    k = _kind(x)
+    if k is ScalarKind.INT:
+        x = b.let(x, "x")
+        x = b.sel(b.bin("<", x, b.lit(x, 0)), b.un("~", x), x)
+    v = x if k is ScalarKind.UINT else b.conv(x, ScalarKind.UINT)
+    for s in (1, 2, 4, 8, 16):
+        v = b.let(v, "s")
+        v = b.bin("|", v, b.bin(">>", v, _u(b, v, s)))
+    r = b.bin("-", _popcount(b, v), _u(b, v, 1))
+    return r if k is ScalarKind.UINT else b.conv(r, k)
+
+
+def _firstbitlow(b, args, t):
+    # The index of the lowest set bit: countbits((v & -v) - 1); 0xFFFFFFFF (-1) for 0.
+    (x,) = args
+    k = _kind(x)
+    v = b.let(x if k is ScalarKind.UINT else b.conv(x, ScalarKind.UINT), "v")
+    low = b.bin("&", v, b.bin("-", _u(b, v, 0), v))
+    r = b.sel(b.bin("==", v, _u(b, v, 0)), _u(b, v, UINT_MAX),
+              _popcount(b, b.bin("-", low, _u(b, v, 1))))
+    return r if k is ScalarKind.UINT else b.conv(r, k)
+
+
+def _f32tof16(b, args, t):
+    # IEEE binary16 of a float, round to nearest even, in the low 16 bits: overflow (from
+    # 65520 up) gives inf, NaN the quiet NaN 0x7E00 (the sign kept), below 2^-14 half
+    # denormals (2^-25 and below round to 0).
+    (x,) = args
+    u = b.let(b.call("raw_asuint", x, type=t), "u")
+    sign = b.let(b.bin("&", b.bin(">>", u, _u(b, u, 16)), _u(b, u, 0x8000)), "sign")
+    a = b.let(b.bin("&", u, _u(b, u, 0x7FFFFFFF)), "a")
+    n = b.let(b.bin("-", a, _u(b, a, 0x38000000)), "n")  # rebias 127 -> 15
+    normal = b.bin(">>", b.bin("+", b.bin("+", n, _u(b, n, 0xFFF)),
+                               b.bin("&", b.bin(">>", n, _u(b, n, 13)), _u(b, n, 1))),
+                   _u(b, n, 13))
+    m = b.let(b.bin("|", b.bin("&", a, _u(b, a, 0x7FFFFF)), _u(b, a, 0x800000)), "m")
+    # shift = 126 - exponent, 14 ..; clamped to 31 (a tiny value shifts everything out)
+    e = b.bin(">>", a, _u(b, a, 23))
+    s = b.let(b.call("min", b.bin("-", _u(b, a, 126), b.call("min", e, _u(b, a, 126))),
+                     _u(b, a, 31)), "shift")
+    half_ulp = b.bin("-", b.bin("<<", _u(b, s, 1), b.bin("-", s, _u(b, s, 1))), _u(b, s, 1))
+    denormal = b.bin(">>", b.bin("+", b.bin("+", m, half_ulp),
+                                 b.bin("&", b.bin(">>", m, s), _u(b, m, 1))), s)
+    inf = _u(b, a, 0x7C00)
+    h = b.sel(b.bin(">", a, _u(b, a, 0x7F800000)), _u(b, a, 0x7E00),
+              b.sel(b.bin(">=", a, _u(b, a, 0x477FF000)), inf,
+                    b.sel(b.bin(">=", a, _u(b, a, 0x38800000)), normal,
+                          b.sel(b.bin("<", a, _u(b, a, 0x33000001)), _u(b, a, 0), denormal))))
+    return b.bin("|", sign, h)
+
+
+def _f16tof32(b, args, t):
+    # The float of the binary16 in the low 16 bits (exact: every half is a float).
+    (x,) = args
+    h = b.let(b.bin("&", x, _u(b, x, 0xFFFF)), "h")
+    sign = b.let(b.bin("<<", b.bin("&", h, _u(b, h, 0x8000)), _u(b, h, 16)), "sign")
+    e = b.let(b.bin("&", b.bin(">>", h, _u(b, h, 10)), _u(b, h, 0x1F)), "e")
+    m = b.let(b.bin("&", h, _u(b, h, 0x3FF)), "m")
+    special = b.bin("|", b.bin("|", sign, _u(b, h, 0x7F800000)), b.bin("<<", m, _u(b, m, 13)))
+    normal = b.bin("|", b.bin("|", sign, b.bin("<<", b.bin("+", e, _u(b, e, 112)),
+                                               _u(b, e, 23))), b.bin("<<", m, _u(b, m, 13)))
+    bits = b.call("raw_asfloat", b.sel(b.bin("==", e, _u(b, e, 31)), special, normal), type=t)
+    tiny = b.let(b.bin("*", b.conv(m, ScalarKind.FLOAT), b.lit(t, 2.0 ** -24)), "tiny")
+    tiny = b.sel(b.bin("==", sign, _u(b, sign, 0)), tiny, b.un("-", tiny))
+    return b.sel(b.bin("==", e, _u(b, e, 0)), tiny, bits)
+
+
+def _frexp_exp(b, args, t):  # DXC: exponent field - 126 (as float); 0 for 0
+    (x,) = args
+    x = b.let(x, "x")
+    e = b.bin("&", b.bin(">>", b.call("raw_asuint", x, type=with_scalar(x.type, ScalarKind.UINT)),
+                         _u(b, x, 23)), _u(b, x, 0xFF))
+    v = b.conv(b.bin("-", b.conv(e, ScalarKind.INT), b.lit(with_scalar(x.type, ScalarKind.INT),
+                                                           126)), _kind(x))
+    return b.sel(b.bin("==", x, b.lit(x, 0)), b.lit(x, 0), v)
+
+
+def _frexp_mant(b, args, t):  # DXC: the sign and fraction with exponent 2^-1; 0 for 0
+    (x,) = args
+    x = b.let(x, "x")
+    ut = with_scalar(x.type, ScalarKind.UINT)
+    u = b.call("raw_asuint", x, type=ut)
+    bits = b.bin("|", b.bin("&", u, b.lit(ut, 0x807FFFFF)), b.lit(ut, 0x3F000000))
+    return b.sel(b.bin("==", x, b.lit(x, 0)), b.lit(x, 0), b.call("raw_asfloat", bits, type=t))
+
+
+def _asdouble(b, args, t):  # per component: the double whose low/high words are lo/hi
+    lo, hi = args
+    n = lo.type.size if isinstance(lo.type, Vector) else 1
+    lo, hi = b.let(lo, "lo"), b.let(hi, "hi")
+    u2 = b.vec_type(lo, 2)
+    d = scalar_of(t)
+    parts = [b.call("raw_asdouble", b.build(u2, b.comp(lo, i), b.comp(hi, i)), type=d)
+             for i in range(n)]
+    return parts[0] if n == 1 else b.build(t, *parts)
+
+
+def _d3dcolor(b, args, t):  # DXC: int4(x.zyxw * 255.001953), D3D ftoi rules
+    (x,) = args
+    zyxw = ir.Swizzle(x, (2, 1, 0, 3), x.type, x.span)
+    return b.conv(b.bin("*", zyxw, b.lit(x, 255.001953)), ScalarKind.INT)
+
+
+INTRINSICS.update({d.name: d for d in [
+    _row("asuint", "Tb", "U", "the bits of a float/int as uint (a bit cast; no conversion)",
+         _asuint),
+    _row("asint", "Tb", "I", "the bits of a float/uint as int (a bit cast)", _asint),
+    _row("asfloat", "Tb", "F", "the bits of an int/uint as float (a bit cast)", _asfloat),
+    _row("countbits", "Ti", "U", "number of set bits, component-wise", _countbits),
+    _row("reversebits", "Ti", "T", "bit order reversed (bit 0 <-> bit 31)", _reversebits),
+    _row("firstbithigh", "Ti", "T", "index of the highest set bit (int: of the highest bit "
+         "unlike the sign bit); 0xFFFFFFFF (-1) when none", _firstbithigh),
+    _row("firstbitlow", "Ti", "T", "index of the lowest set bit; 0xFFFFFFFF (-1) for 0",
+         _firstbitlow),
+    _row("f32tof16", "Tf", "U", "binary16 bits of x (round to nearest even) in the low 16 bits",
+         _f32tof16),
+    _row("f16tof32", "Tu", "F", "the float of the binary16 in the low 16 bits (exact)",
+         _f16tof32),
+    _row("ldexp", "Tf Tf", "T", "x * exp2(e), as DXC", _unit(
+        lambda b, x, e: b.bin("*", x, b.call("exp2", e)))),
+    _row("fma", "Tf Tf Tf", "T", "a * b + c rounded once (double only in HLSL)", _unit(
+        lambda b, x, y, z: b.bin("+", b.bin("*", x, y), z))),
+    _row("asdouble", "Tu Tu", "D", "the double whose low and high 32 bits are lo and hi",
+         _asdouble),
+    _row("D3DCOLORtoUBYTE4", "f4", "i4", "int4(x.zyxw * 255.001953): BGRA float colour to "
+         "bytes", _d3dcolor),
+]})
+
+# The two halves of frexp and modf (the front end lowers `frexp(x, out e)` to them); not
+# callable by name from HLSL (`lookup` does not find them).
+HELPERS: dict[str, IntrinsicDef] = {d.name: d for d in [
+    _row("frexp_exp", "Tf", "T", "frexp's exponent (as float): x = m * 2^e, |m| in [0.5, 1); "
+         "0 for 0", _frexp_exp),
+    _row("frexp_mant", "Tf", "T", "frexp's mantissa m, sign of x, |m| in [0.5, 1); 0 for 0",
+         _frexp_mant),
+    _row("modf_int", "Tf", "T", "modf's integer part: trunc(x)", _unit(
+        lambda b, x: b.call("trunc", x))),
+    _row("modf_frac", "Tf", "T", "modf's fraction x - trunc(x), the sign of x (DXC)",
+         _bound(lambda b, x: b.bin("-", x, b.call("trunc", x)))),
+]}
+
+PRIMITIVES.update({d.name: d for d in [
+    _row("raw_asuint", "T", "U", "the 32 bits of a float as uint"),
+    _row("raw_asfloat", "T", "F", "a uint's 32 bits as a float"),
+    _row("raw_asdouble", "T", "D", "the double of a uint2 (low word, high word)"),
+    _row("raw_double_bits", "T", "U", "a double scalar's bits as a uint2 (low word, high word)"),
+]})
+
+
 def definition(name: str) -> IntrinsicDef | None:
-    """The row of an intrinsic, D3D op or primitive, by name."""
-    return INTRINSICS.get(name) or OPS.get(name) or PRIMITIVES.get(name)
+    """The row of an intrinsic, D3D op, primitive or resource method, by name."""
+    return (INTRINSICS.get(name) or OPS.get(name) or PRIMITIVES.get(name)
+            or RESOURCE_METHODS.get(name) or HELPERS.get(name) or QUAD_INTRINSICS.get(name))

@@ -38,6 +38,8 @@ class VarKind(Enum):
     PARAM = "param"
     STATIC = "static"  # a `static` global (`static const` arrays included)
     UNIFORM = "uniform"  # a cbuffer member, or a non-static global (the $Globals cbuffer)
+    RESOURCE = "resource"  # a texture, sampler or buffer global (`ResourceGlobal`)
+    SHARED = "shared"  # a `groupshared` global: one per thread group (a `Global`, no init)
 
 
 class Var(Record, eq=False):
@@ -282,6 +284,32 @@ class Discard(Stmt):
     span: Span | None = _span()
 
 
+class Barrier(Stmt):
+    """`GroupMemoryBarrier`, `DeviceMemoryBarrier`, `AllMemoryBarrier` and their
+    `WithGroupSync` forms: writes to `memory` ('group': groupshared, 'device': buffers and
+    textures, 'all': both) before it are visible after it; with `sync`, every thread of the
+    group also waits here (compute shaders only)."""
+
+    memory: str
+    sync: bool
+    span: Span | None = _span()
+
+
+class Atomic(Stmt):
+    """`Interlocked<op>(dest, value[, original])`, one indivisible read-modify-write of an int
+    or uint scalar l-value `dest` rooted at a groupshared variable or a RW buffer element.
+    `op`: add min max and or xor exchange compare_exchange compare_store; `compare` (the
+    compare forms only) and `value` have dest's type; `original`, when not None, an l-value
+    of dest's type, receives dest's value from before the operation."""
+
+    op: str
+    dest: Expr
+    value: Expr
+    compare: Expr | None = None
+    original: Expr | None = None
+    span: Span | None = _span()
+
+
 # --- functions and the module -----------------------------------------------------------------
 
 
@@ -344,6 +372,18 @@ class CBuffer(Record):
     span: Span | None = _span()
 
 
+class ResourceGlobal(Record):
+    """A texture, sampler or buffer declared at file scope.  `var` has kind RESOURCE and a
+    resource type (or an array of one, `Texture2D gMaps[4]`); it is const unless writable (RW
+    resources are the bases of l-values).  `register` is ('t', 0), ('s', 1), ('u', 2) from
+    `register(t0, space1)`, or None; `space` the register space."""
+
+    var: Var
+    register: tuple[str, int] | None = None
+    space: int = 0
+    span: Span | None = _span()
+
+
 class Module(Record):
     """A whole checked translation unit.
 
@@ -359,6 +399,7 @@ class Module(Record):
     entry: Signature | None = None
     stage: str | None = None
     default_major: str = "column"
+    resources: tuple[ResourceGlobal, ...] = ()  # in declaration order
 
     def function(self, name: str) -> Function | None:
         """The first function called `name` (overload 0), or None."""

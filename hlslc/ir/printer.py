@@ -111,6 +111,15 @@ class _Printer:
             self.struct(st)
         for cb in m.cbuffers:
             self.cbuffer(cb)
+        if m.resources:
+            self.lines.append("")
+        for r in m.resources:  # textures, samplers, buffers
+            name = self._fresh(r.var, self.global_counts, self.global_names)
+            reg = ""
+            if r.register is not None:
+                space = f", space{r.space}" if r.space else ""
+                reg = f" : register({r.register[0]}{r.register[1]}{space})"
+            self.lines.append(f"resource {declarator(r.var.type, name)}{reg};")
         for var in [g.var for g in m.globals]:
             self._fresh(var, self.global_counts, self.global_names)
         if m.globals:
@@ -118,7 +127,8 @@ class _Printer:
         for g in m.globals:
             self.names = self.global_names
             self.counts = self.global_counts
-            text = "static " + ("const " if g.var.const else "") + _major(g.var.major)
+            text = ("groupshared " if g.var.kind is ir.VarKind.SHARED else
+                    "static " + ("const " if g.var.const else "")) + _major(g.var.major)
             text += declarator(g.var.type, self.global_names[g.var])
             if g.init is not None:
                 text += " = " + self.top(g.init)
@@ -212,6 +222,15 @@ class _Printer:
             out.append(pad + "continue;")
         elif isinstance(s, ir.Discard):
             out.append(pad + "discard;")
+        elif isinstance(s, ir.Barrier):
+            out.append(f"{pad}barrier {s.memory}{' sync' if s.sync else ''};")
+        elif isinstance(s, ir.Atomic):
+            ops = [self.top(s.dest), *([self.top(s.compare)] if s.compare is not None else []),
+                   self.top(s.value)]
+            text = f"atomic_{s.op}({', '.join(ops)})"
+            if s.original is not None:
+                text = f"{self.top(s.original)} = {text}"
+            out.append(f"{pad}{text};")
         else:
             out.append(f"{pad}<unknown statement {type(s).__name__}>;")
 

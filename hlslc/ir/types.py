@@ -284,3 +284,101 @@ def builtin_type(name: str) -> Type | None:
             return matrix(kind, int(rest[0]), int(rest[2]))
         return None
     return None
+
+
+# --- resources: textures, samplers and buffers ------------------------------------------------
+# Resource types are opaque handles: never numeric, never stored in a cbuffer or struct.  A
+# global of one is an `ir.ResourceGlobal`; the texture operations are the RESOURCE_METHODS
+# rows of `hlslc.ir.intrinsics`.  docs/glsl.md ("Textures") says how GLSL spells each.
+
+TEXTURE_SHAPES = ("1D", "2D", "3D", "Cube")
+
+
+class Texture(Type):
+    """`Texture1D/2D/3D/Cube[Array]<T>`, `Texture2DMS[Array]<T>` (multisample) and
+    `RWTexture*<T>` (writable); `element` is a scalar or vector (float4 by default)."""
+
+    shape: str  # one of TEXTURE_SHAPES
+    element: Type
+    arrayed: bool = False
+    multisample: bool = False
+    writable: bool = False
+
+    @property
+    def hlsl(self) -> str:
+        ms = "MS" if self.multisample else ""
+        arr = "Array" if self.arrayed else ""
+        return f"{'RW' if self.writable else ''}Texture{self.shape}{ms}{arr}<{self.element}>"
+
+
+class Sampler(Type):
+    """`SamplerState`, or `SamplerComparisonState` (`comparison`)."""
+
+    comparison: bool = False
+
+    @property
+    def hlsl(self) -> str:
+        return "SamplerComparisonState" if self.comparison else "SamplerState"
+
+
+BUFFER_KINDS = ("typed", "structured", "byteaddress")
+
+
+class Buffer(Type):
+    """`Buffer<T>` ('typed'), `[RW]StructuredBuffer<T>` ('structured') and
+    `[RW]ByteAddressBuffer` ('byteaddress', element None)."""
+
+    kind: str  # one of BUFFER_KINDS
+    element: Type | None
+    writable: bool = False
+
+    @property
+    def hlsl(self) -> str:
+        rw = "RW" if self.writable else ""
+        if self.kind == "byteaddress":
+            return f"{rw}ByteAddressBuffer"
+        name = "Buffer" if self.kind == "typed" else "StructuredBuffer"
+        return f"{rw}{name}<{self.element}>"
+
+
+@lru_cache(maxsize=512)
+def texture(shape: str, element: Type, arrayed: bool = False, multisample: bool = False,
+            writable: bool = False) -> Texture:
+    assert shape in TEXTURE_SHAPES, shape
+    return Texture(shape, element, arrayed, multisample, writable)
+
+
+@cache
+def sampler(comparison: bool = False) -> Sampler:
+    return Sampler(comparison)
+
+
+@lru_cache(maxsize=512)
+def buffer(kind: str, element: Type | None, writable: bool = False) -> Buffer:
+    assert kind in BUFFER_KINDS, kind
+    return Buffer(kind, element, writable)
+
+
+def is_resource(t: Type) -> bool:
+    """A texture, sampler or buffer type, or an array (of arrays) of one."""
+    return isinstance(array_base(t), (Texture, Sampler, Buffer))
+
+
+def coord_size(t: Texture) -> int:
+    """Components of the float coordinate Sample* take: 1/2/3/3, plus the array layer."""
+    return {"1D": 1, "2D": 2, "3D": 3, "Cube": 3}[t.shape] + (1 if t.arrayed else 0)
+
+
+def offset_size(t: Texture) -> int | None:
+    """Components of a texel offset (D3D allows none for cube maps)."""
+    return {"1D": 1, "2D": 2, "3D": 3, "Cube": None}[t.shape]
+
+
+def grad_size(t: Texture) -> int:
+    """Components of SampleGrad's ddx/ddy: the coordinate without the array layer."""
+    return {"1D": 1, "2D": 2, "3D": 3, "Cube": 3}[t.shape]
+
+
+def size_count(t: Texture) -> int:
+    """Components GetDimensions reports as the size: width[, height][, depth | elements]."""
+    return {"1D": 1, "2D": 2, "3D": 3, "Cube": 2}[t.shape] + (1 if t.arrayed else 0)

@@ -22,8 +22,21 @@ callee is defined before its caller.
 from __future__ import annotations
 
 from hlslc.ir import nodes as ir
-from hlslc.ir.intrinsics import definition
-from hlslc.ir.types import BOOL, Matrix, Scalar, ScalarKind, Vector, scalar_of, shape_of
+from hlslc.ir.intrinsics import RESOURCE_METHODS, definition
+from hlslc.ir.types import (
+    BOOL,
+    UINT,
+    Buffer,
+    Matrix,
+    Scalar,
+    ScalarKind,
+    Texture,
+    Vector,
+    is_resource,
+    scalar_of,
+    shape_of,
+    size_count,
+)
 from hlslc.ir.walk import nodes
 
 
@@ -38,7 +51,7 @@ def verify_module(module: ir.Module, *, after: str = "lowering") -> None:
     found = problems(module)
     if found:
         msg, span = found[0]
-        where = f"{span.file}:{span.line}:{span.column}: " if span is not None else ""
+        where = f"{span.file}:{span.line}:{span.col}: " if span is not None else ""
         more = f" (and {len(found) - 1} more)" if len(found) > 1 else ""
         raise VerifyError(f"{where}invalid IR after {after}: {msg}{more}")
 
@@ -88,6 +101,8 @@ class _Verifier:
             if isinstance(s, ir.Block):
                 stack.extend((x, depth) for x in reversed(s.stmts))
             elif isinstance(s, ir.Declare):
+                if is_resource(s.var.type):
+                    self.bad(f"a local '{s.var.name}' of resource type '{s.var.type}'", s)
                 if s.init is not None:
                     self.expr(s.init)
                     self.same(s.init.type, s.var.type, f"initializer of '{s.var.name}'", s)
@@ -192,12 +207,22 @@ class _Verifier:
 
     def e_Index(self, e: ir.Index) -> None:
         it = e.index.type
+        bt = e.base.type
+        if isinstance(bt, Texture):  # an RW texture element: a coordinate of size_count
+            n = it.size if isinstance(it, Vector) else 1
+            if not (bt.writable and scalar_of(it).kind.is_integer and n == size_count(bt)):
+                self.bad(f"'{bt}' indexed by '{it}'", e)
+            return
+        if isinstance(bt, Buffer) and e.type != (UINT if bt.kind == "byteaddress"
+                                                 else bt.element):
+            self.bad(f"element of '{bt}' typed '{e.type}'", e)
         if not (isinstance(it, Scalar) and it.kind.is_integer):
             self.bad(f"index of type '{it}'", e)
-        bt = e.base.type
         if isinstance(bt, Matrix) and e.type != Vector(bt.scalar, bt.cols):
             self.bad(f"row of '{bt}' typed '{e.type}'", e)
 
     def e_Intrinsic(self, e: ir.Intrinsic) -> None:
         if definition(e.name) is None:
             self.bad(f"unknown intrinsic '{e.name}'", e)
+        elif (e.name in RESOURCE_METHODS) != bool(e.args and is_resource(e.args[0].type)):
+            self.bad(f"'{e.name}' with a first operand of type '{e.args[0].type}'", e)

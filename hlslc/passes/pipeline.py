@@ -75,6 +75,16 @@ def _passes(target: str, discard_flag: ir.Var | None = None) -> list[tuple[str, 
 
     native = capabilities(target)
     out: list[tuple[str, Pass]] = []
+    # Resources passed to functions: one clone per distinct tuple of globals (both writers
+    # bind textures, samplers and buffers by global name).
+    from hlslc.passes.resource_args import check_support, specialize_resource_args
+
+    out.append(("resource_args", specialize_resource_args))
+    out.append(("resource_support", lambda m: check_support(m, native, target)))
+    if target == "glsl":
+        from hlslc.passes.resource_args import constant_offsets
+
+        out.append(("texel_offsets", constant_offsets))
     if target == "glsl":
         # GLSL passes aggregates by value: reading a uniform array in place instead of
         # copying it into a parameter is what keeps the lights loop cheap on GL.  (NumPy
@@ -87,6 +97,11 @@ def _passes(target: str, discard_flag: ir.Var | None = None) -> list[tuple[str, 
         from hlslc.passes.discard import lower_discard
 
         out.append(("discard", lambda m: lower_discard(m, discard_flag)))
+    if target == "glsl":
+        # GLSL has no integer or bool matrices: they become arrays of row vectors (R3).
+        from hlslc.passes.int_matrices import lower_int_matrices
+
+        out.append(("int_matrices", lower_int_matrices))
     out.append(("legalize", lambda m: legalize(m, native)))
     if target == "glsl":
         # C-style loops have no condition prelude; reshape the loops that need one.
@@ -113,11 +128,14 @@ def prepare(module: ir.Module, target: str, *, verify: bool | None = None,
     return module
 
 
-def specialize(module: ir.Module, values: dict, *, verify: bool | None = None) -> ir.Module:
+def specialize(module: ir.Module, values: dict, *, verify: bool | None = None,
+               pow: bool = False) -> ir.Module:
     """`module` specialized to uniforms a scene fixes (`values`, as `passes.fold` takes them):
     constant-count loops unrolled, calls inlined, the values folded in, dead locals removed
     -- the last two repeated while they change something.  Exact (see each pass); runs
-    before `prepare`, which the writers call as always."""
+    before `prepare`, which the writers call as always.  `pow=True` then rewrites each `pow`
+    whose exponent became a constant (`passes.const_pow`): not exact, within the bound that
+    module derives (the scene renderers ask for it)."""
     from hlslc.passes.dce import eliminate_dead_locals
     from hlslc.passes.fold import fold_uniforms
     from hlslc.passes.inline import inline_calls
@@ -137,6 +155,12 @@ def specialize(module: ir.Module, values: dict, *, verify: bool | None = None) -
             if check:
                 verify_module(module, after=name)
         steps = []
-        if module is start:
+        if module is start or module == start:  # (a round may rebuild equal nodes)
             break
+    if pow:
+        from hlslc.passes.const_pow import rewrite_pow
+
+        module = rewrite_pow(module)
+        if check:
+            verify_module(module, after="const_pow")
     return module

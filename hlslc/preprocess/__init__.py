@@ -57,6 +57,7 @@ from hlslc.preprocess.lex import (
     span_of,
 )
 from hlslc.preprocess.macros import (
+    DYNAMIC_MACROS,
     MAX_EXPANDED_CHARS,
     MAX_EXPANDED_TOKENS,
     MAX_MACRO_NESTING,
@@ -122,22 +123,25 @@ class _Preprocessor(MacroExpansion, Conditionals, Includes):
         self.expanded_chars = 0
         self.outer: tuple[str, Span] | None = None  # the macro the user wrote, for limits
         self._where: tuple[File, int] | None = None
+        self.dynamic: dict[str, Macro] = {}  # __LINE__/__FILE__ while not redefined
+        self.in_condition = False  # expanding an #if expression: `defined X` keeps its X
         # The last segment added to `origin`: (file, out_end, src_end) of a copy, or a Span.
         self._last: tuple[SourceFile, int, int] | Span | None = None
 
     # --- driving ---------------------------------------------------------------------------
 
     def command_line(self, defines: dict[str, str | None], undefines: list[str]) -> None:
-        """-D and -U act as #define / #undef lines of a file named '<command line>'."""
-        if not defines and not undefines:
-            return
-        lines = []
+        """-D and -U act as #define / #undef lines of a file named '<command line>', after the
+        predefined `__LINE__` and `__FILE__` (whose expansion `_expand` makes at each use)."""
+        lines = [f"#define {name}\n" for name in DYNAMIC_MACROS]
         for name, value in defines.items():
             value = "1" if value is None else value.replace("\n", " ")
             lines.append(f"#define {name} {value}\n")
         lines.extend(f"#undef {name}\n" for name in undefines)
         self._run(File(SourceFile("<command line>", "".join(lines)), "<command line>",
                         self.cwd, self.diags))
+        self.dynamic = {name: self.macros[name] for name in DYNAMIC_MACROS
+                        if name in self.macros}
         self.out, self.length, self.origin, self._last = [], 0, OriginMap(), None
 
     def run_main(self, source: SourceFile) -> None:

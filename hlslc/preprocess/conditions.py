@@ -93,7 +93,11 @@ class Conditionals:
             return False
         try:
             toks = self._replace_defined(f, toks)
-            toks = [t for t in self._expand(f, toks, None, 0) if t.kind != WS]
+            self.in_condition = True
+            try:
+                toks = [t for t in self._expand(f, toks, None, 0) if t.kind != WS]
+            finally:
+                self.in_condition = False
             toks = self._replace_defined(f, toks)  # 'defined' that a macro produced
             value = _Eval(toks).run()
         except ExprError as exc:

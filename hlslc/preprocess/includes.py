@@ -131,4 +131,6 @@ class Includes:
             where = f" (line {d.span.line}, column {d.span.col})" if d.span else ""
             self.diags.error(f"cannot include '{display}': {d.message}{where}", nspan)
             return None
+        for d in scratch.items:  # a warning (bytes read as Windows-1252), at its own place
+            self.diags.warning(d.message, d.span)
         return File(source, real, os.path.dirname(real), self.diags)

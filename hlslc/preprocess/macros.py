@@ -24,6 +24,7 @@ from hlslc.diagnostics import Label
 from hlslc.preprocess.lex import (
     EMPTY,
     ID,
+    NUM,
     OTHER,
     PLACEMARKER,
     PUNCT,
@@ -43,6 +44,10 @@ from hlslc.source import Span
 MAX_EXPANDED_TOKENS = 300_000
 MAX_EXPANDED_CHARS = 16 * 1024 * 1024
 MAX_MACRO_NESTING = 100
+# Predefined object-like macros whose replacement depends on where they are used; each is
+# defined (with an empty body) before the command line, so `#ifdef __LINE__` holds and a
+# user's own #define replaces it.
+DYNAMIC_MACROS = ("__LINE__", "__FILE__")
 
 
 def _stringize(arg: list[Tok]) -> str:
@@ -92,6 +97,11 @@ class MacroExpansion:
             m = macros.get(t.text) if t.kind == ID else None
             if m is None or t.text in t.hide:
                 out.append(t)
+                if t.text == "defined" and self.in_condition and m is None:
+                    self._keep_defined_operand(stack, out)
+                continue
+            if self.dynamic.get(t.text) is m:
+                out.append(self._dynamic_token(f, t))
                 continue
             if depth == 0 and type(t.origin) is int:
                 self.outer = (t.text, f.span(t.origin, len(t.text)))
@@ -124,6 +134,28 @@ class MacroExpansion:
             hide = self._hide(t.hide & rparen.hide, m.name)
             stack.extend(reversed(self._subst(f, m, args, inv, hide, depth)))
         return out
+
+    def _keep_defined_operand(self, stack: list[Tok], out: list[Tok]) -> None:
+        """In an #if, the name after `defined` (or inside its parentheses) is not expanded,
+        also when a macro's replacement produced the `defined` (`#define A defined(B)`, as
+        FXC, DXC and GCC read it)."""
+        while stack and stack[-1].kind == WS:
+            out.append(stack.pop())
+        if stack and stack[-1].text == "(":
+            out.append(stack.pop())
+            while stack and stack[-1].kind == WS:
+                out.append(stack.pop())
+        if stack and stack[-1].kind == ID:
+            out.append(stack.pop())
+
+    def _dynamic_token(self, f: File, t: Tok) -> Tok:
+        """`__LINE__`: the line of the use (for a use inside a macro, the invocation's);
+        `__FILE__`: its file's name, as a string literal."""
+        span = span_of(f, t)
+        if t.text == "__LINE__":
+            return Tok(str(span.line), NUM, span, t.hide)
+        name = span.file.path.replace("\\", "\\\\").replace('"', '\\"')
+        return Tok(f'"{name}"', STR, span, t.hide)
 
     def _hide(self, hide: frozenset[str], name: str) -> frozenset[str]:
         """hide | {name}, shared: expansions make the same few sets over and over."""

@@ -55,6 +55,7 @@ class Options(Record, frozen=False):
     entry: str | None = None  # -E
     profile: str | None = None  # -T
     default_major: str = "column"  # -Zpc (column) / -Zpr (row)
+    lenient_unreachable: bool = False  # --lenient-unreachable (front.functions)
 
     @property
     def stage(self) -> str | None:
@@ -113,7 +114,8 @@ def compile_preprocessed(source: SourceFile, pre: Preprocessed, options: Options
     tu = parse(pre.text, pre.origin, diags)
     diags.check()
     module = lower(
-        tu, diags, entry=options.entry, stage=options.stage, default_major=options.default_major
+        tu, diags, entry=options.entry, stage=options.stage, default_major=options.default_major,
+        lenient_unreachable=options.lenient_unreachable,
     )
     diags.check()
     # The IR's order invariant (callees first, only what the entry reaches) is a call-graph

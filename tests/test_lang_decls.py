@@ -156,6 +156,54 @@ def test_methods_call_earlier_siblings_without_this():
     assert dirs == {"Get": "in", "Twice": "in", "Bump": "inout"}  # Twice only reads: cbuffer ok
 
 
+def test_methods_call_siblings_declared_later(need_tool, tmp_path):
+    src = """
+    struct Acc {
+        float v;
+        float Twice() { return Get() * 2; }       // Get is declared below
+        void Grow() { Set(Twice() + 1); }         // writes through a later sibling
+        float Get() { return v; }
+        void Set(float x) { v = x; }
+    };
+    cbuffer C { Acc gA; };
+    float F(float x) { Acc a; a.v = x; a.Grow(); return a.Get() + gA.Twice(); }
+    float4 PS(float4 p : SV_Position) : SV_Target { return F(p.x); }"""
+    uniforms = {"gA": {"v": 0.25}}
+    m = module(src).module
+    from hlslc.run import gl
+    from hlslc.run.np import load_function
+
+    want = 2 * X.astype(np.float64) + 1 + 0.5  # Grow: v = 2x + 1; gA.Twice() = 0.5
+    for fn in (load_function(m, "F", dtype="float64"), gl.load_function(m, "F")):
+        np.testing.assert_array_equal(fn({"x": X}, uniforms)["return"], want)
+    dirs = {n: m.function(f"Acc_{n}").sig.params[0].direction.value
+            for n in ("Twice", "Grow", "Get", "Set")}
+    # Grow writes only through Set, declared after it: still inout; Twice stays in (cbuffer ok).
+    assert dirs == {"Twice": "in", "Grow": "inout", "Get": "in", "Set": "inout"}
+    glsl_valid(src, "PS", "ps_5_0", need_tool, tmp_path)
+
+
+def test_forward_sibling_errors_are_reported_once():
+    src = """
+    struct S {
+        float A() { return B(1); }
+        float C() { return Nope(); }
+        float B(float x, float2x2 m = 1.5 + int3(1, 2, 3)) { return x; }
+    };"""
+    with pytest.raises(CompileError) as e:
+        module(src)
+    text = str(e.value)  # the prototype and the definition both lower B's signature
+    assert text.count("cannot convert from 'float3' to 'float2x2'") == 1
+    assert text.count("use of undeclared identifier 'Nope'") == 1
+
+
+def test_mutually_recursive_methods_are_reported():
+    src = "struct S { float v; float A() { return B(); } float B() { return A(); } };"
+    with pytest.raises(CompileError) as e:
+        module(src)
+    assert "recursive call to" in str(e.value)
+
+
 def test_new_syntax_round_trips_through_unparse():
     from test_parser import parse_text
 
@@ -194,10 +242,13 @@ def test_language_errors_are_diagnostics(src, message):
     assert message in str(e.value)
 
 
-def test_integer_matrix_in_a_cbuffer_is_still_a_clear_glsl_error():
-    from hlslc.back.glsl import emit_glsl
+def test_integer_matrix_in_a_cbuffer_reads_on_glsl():
+    """Was an error until the cbuffer reader learnt integer matrices (more cases in
+    tests/test_lang_matrices.py): row 0 of a column_major int2x2 is word 0 of each column."""
+    from hlslc.run import gl
 
-    src = "cbuffer C { int2x2 gM; }; float4 PS() : SV_Target { return gM[0].xyxy; }"
-    with pytest.raises(CompileError) as e:
-        emit_glsl(module(src, "PS", "ps_5_0").module)
-    assert "'int2x2' matrices have no GLSL equivalent" in str(e.value)
+    src = "cbuffer C { int2x2 gM; }; int4 F(int x) { return gM[0].xyxy + x; }"
+    got = gl.load_function(module(src).module, "F")({"x": X.astype(np.int32)},
+                                                    {"gM": [[1, 2], [3, 4]]})["return"]
+    np.testing.assert_array_equal(got, [[1 + x, 2 + x, 1 + x, 2 + x] for x in
+                                        X.astype(np.int32).tolist()])

@@ -188,3 +188,88 @@ def test_every_path_returns_through_a_fallthrough_switch():
     }"""
     x = np.array([0, 1, 2, -3], dtype=np.int32)
     check_all(run_both(src, "F", {"x": x}), "return", [1, 12, 4, -6])
+
+
+SHARED_SCOPE = """
+int F(int s) {
+    int r = 0;
+    switch (s) {
+    case 0: int x = 1; r = x;
+    case 1: x += 2; r += x; break;
+    case 2: const int k = 5; r = k;
+    case 3: r += k * 10; break;
+    default: int y = 3; r = y; break;
+    }
+    return r;
+}
+"""
+
+
+def c_shared_scope(s: int) -> int:
+    """C's rule, by hand: one scope for the whole body; a group entered by its own label
+    skips the initializers above it (the IR's uninitialised locals are zero)."""
+    x = k = 0
+    r = 0
+    if s == 0:
+        x = 1
+        r = x
+    if s in (0, 1):
+        x += 2
+        r += x
+        return r
+    if s == 2:
+        k = 5
+        r = k
+    if s in (2, 3):
+        return r + k * 10
+    return 3
+
+
+def test_a_declaration_is_visible_in_the_following_groups(need_tool, tmp_path):
+    s = np.arange(-1, 6, dtype=np.int32)
+    check_all(run_both(SHARED_SCOPE, "F", {"s": s}), "return",
+              [c_shared_scope(int(v)) for v in s])
+    ps = SHARED_SCOPE + "float4 PS(float4 p : SV_Position) : SV_Target { return F((int)p.x); }"
+    glsl_valid(ps, "PS", "ps_5_0", need_tool, tmp_path)
+
+
+def test_shared_scope_in_the_if_chain_form():
+    src = """
+    int F(int s) {
+        switch (s) {
+        case 0: int t = 4; return t;
+        case 1: t = 7; return t * 2;
+        default: return t;
+        }
+    }"""
+    s = np.array([0, 1, 2], dtype=np.int32)
+    check_all(run_both(src, "F", {"s": s}), "return", [4, 14, 0])
+    assert "Loop" not in repr(module(src).module.function("F").body)
+
+
+def test_a_group_variable_unused_later_stays_in_its_group():
+    src = """
+    int F(int s) {
+        int r = 0;
+        switch (s) { case 0: int a = 2; r = a; break; default: r = 1; break; }
+        return r;
+    }"""
+    body = module(src).module.function("F").body
+    switch_if = next(st for st in body.stmts if type(st).__name__ == "If")
+    assert type(switch_if.then.stmts[0]).__name__ == "Declare"  # not hoisted
+    check_all(run_both(src, "F", {"s": np.array([0, 3], dtype=np.int32)}), "return", [2, 1])
+
+
+def test_redeclaring_in_a_later_group_is_a_redefinition():
+    src = "int F(int s) { switch (s) { case 0: int x = 1; break; case 1: int x = 2; break; } " \
+          "return 0; }"
+    with pytest.raises(CompileError) as e:
+        module(src)
+    assert "redefinition of 'x'" in str(e.value)
+
+
+def test_nested_blocks_in_a_group_are_still_scopes():
+    src = "int F(int s) { switch (s) { case 0: { int x = 1; } case 1: return x; } return 0; }"
+    with pytest.raises(CompileError) as e:
+        module(src)
+    assert "use of undeclared identifier 'x'" in str(e.value)

@@ -15,12 +15,15 @@ access path `u[i].f[j].g` (members and array indices from a uniform) becomes one
 with one int parameter per index, so only the fields the shader uses are read; a path that
 ends at a struct or array builds the value from its leaves.  Dynamic indices add multiples of
 the array stride, which d3d makes a multiple of 16, so the component within a register is
-always a constant.
+always a constant -- except for a dynamically indexed row of a column_major integer matrix
+(`gM[i]`, which GLSL has no matrix type to index), read as `regs[k][i]` word by word.
+Integer and bool matrices (2 rows and columns or more) read as arrays of their rows, the
+form `passes/int_matrices` holds them in.
 """
 
 from __future__ import annotations
 
-from hlslc.ir.types import Array, Matrix, Scalar, ScalarKind, Struct, Type, Vector
+from hlslc.ir.types import Array, Matrix, Scalar, ScalarKind, Struct, Type, Vector, vector
 from hlslc.layout import BufferLayout, TypeLayout
 from hlslc.record import Record
 
@@ -105,6 +108,11 @@ class CBufferReader:
         rows_stored = tl.major == "row"
         count, comps = (t.rows, t.cols) if rows_stored else (t.cols, t.rows)
         vecs = [self._scalar(kind, off.plus(i * tl.matrix_stride), comps) for i in range(count)]
+        if t.rows >= 2 and t.cols >= 2 and not kind.is_float:
+            # GLSL has no integer matrices: the value is held as an array of its rows
+            # (passes/int_matrices), each row read from the registers the packing names.
+            rows = [self.matrix_row(tl, off, r) for r in range(t.rows)]
+            return f"{self._row_type(t)}[{t.rows}]({', '.join(rows)})"
         gl = self.type_name(t)
         if t.rows >= 2 and t.cols >= 2:
             # GLSL holds the HLSL matrix transposed: its columns are the HLSL rows.
@@ -116,6 +124,39 @@ class CBufferReader:
         # A matrix with one row or column is a GLSL vector of its components, row by row;
         # either packing stores them in that same order, one vector or one per register.
         return vecs[0] if count == 1 else f"{gl}({', '.join(vecs)})"
+
+    def matrix_row(self, tl: TypeLayout, off: Offset, r: int | str) -> str:
+        """Row `r` (a constant, or the name of an int parameter) of an integer or bool
+        matrix: one register read when rows are stored (row_major), else one word of each
+        column register (column_major), the word picked by `r` within the register."""
+        t: Matrix = tl.type  # type: ignore[assignment]
+        kind = t.scalar.kind
+        stride = tl.matrix_stride
+        if tl.major == "row":
+            at = off.plus(r * stride) if isinstance(r, int) else \
+                Offset(off.const, off.terms + ((r, stride),))
+            return self._scalar(kind, at, t.cols)
+        words = []
+        for c in range(t.cols):
+            col = off.plus(c * stride)
+            if isinstance(r, int):
+                words.append(self._scalar(kind, col.plus(4 * r), 1))
+                continue
+            comp = f"{r}" if col.component == 0 else f"{col.component} + {r}"
+            words.append(_decode(kind, f"{self.regs}[{col.register()}][{comp}]"))
+        return words[0] if t.cols == 1 else f"{self._row_type(t)}({', '.join(words)})"
+
+    def _row_type(self, t: Matrix) -> str:
+        return self.type_name(vector(t.scalar.kind, t.cols))
+
+
+def _decode(kind: ScalarKind, word: str) -> str:
+    """One 32-bit uint word as a value of `kind` (int, uint or bool)."""
+    if kind is ScalarKind.INT:
+        return f"int({word})"
+    if kind is ScalarKind.UINT:
+        return word
+    return f"({word} != 0u)"
 
 
 def path_type(tl: TypeLayout) -> Type:

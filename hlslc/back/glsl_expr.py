@@ -49,9 +49,11 @@ from hlslc.ir.types import (
     Type,
     Vector,
     Void,
+    array,
     array_base,
     array_dims,
     scalar_of,
+    vector,
 )
 from hlslc.layout import BufferLayout, TypeLayout
 from hlslc.passes.legalize import capability_names
@@ -103,6 +105,11 @@ def native_spelling(name: str, *types: Type) -> str | None:
 def is_flat_matrix(t: Type) -> bool:
     """A matrix with one row or column: held as a GLSL vector or scalar."""
     return isinstance(t, Matrix) and (t.rows == 1 or t.cols == 1)
+
+
+def _int_matrix(t) -> bool:
+    """An integer or bool matrix that GLSL holds as an array of rows (passes/int_matrices)."""
+    return isinstance(t, Matrix) and not t.scalar.kind.is_float and t.rows > 1 and t.cols > 1
 
 
 class ExprWriter:
@@ -166,6 +173,8 @@ class ExprWriter:
     def zero(self, t: Type) -> str:
         if isinstance(t, Scalar):
             return zero_literal(t)
+        if _int_matrix(t):  # held as its rows (passes/int_matrices)
+            return self.zero(array(vector(t.scalar.kind, t.cols), t.rows))
         if isinstance(t, (Vector, Matrix)):
             z = zero_literal(scalar_of(t))
             g = self.type_name(t)
@@ -193,6 +202,9 @@ class ExprWriter:
             elif isinstance(e, ir.Index) and isinstance(e.base.type, Array):
                 steps.append(("i", e.index))
                 e = e.base
+            elif isinstance(e, ir.Index) and _int_matrix(e.base.type) and not steps:
+                steps.append(("r", e.index))  # a row of an integer matrix (glsl_cbuffer)
+                e = e.base
             else:
                 return None
 
@@ -206,7 +218,18 @@ class ExprWriter:
         names = [self.var_names[var]]
         params: list[str] = []
         args: list[str] = []
+        row = None
         for kind, val in steps:
+            if kind == "r":
+                row = val.value if isinstance(val, ir.Literal) else None
+                if row is None:
+                    row = "ijklmn"[len(params)] if len(params) < 6 else f"i{len(params)}"
+                    params.append(row)
+                    idx = self.expr(val)
+                    args.append(idx if scalar_of(val.type).kind is ScalarKind.INT
+                                else f"int({idx})")
+                names.append("row" if isinstance(row, str) else f"row{row}")
+                continue
             if kind == "m":
                 st = tl.type
                 fl = next(f for f in tl.fields if f.name == val)
@@ -222,7 +245,8 @@ class ExprWriter:
                     idx = f"int({idx})"
                 args.append(idx)
                 tl = tl.element
-        key = (var.cbuffer, var.name, tuple(k if k == "i" else v for k, v in steps))
+        key = (var.cbuffer, var.name, tuple(k if k == "i" or (k == "r" and isinstance(row, str))
+                                            else row if k == "r" else v for k, v in steps))
         if key not in self.accessors:
             # `u[i].f` reads through `u_f(i)`; paths without members overload `u(...)` by
             # their number of indices.
@@ -231,10 +255,17 @@ class ExprWriter:
                 if joined not in self._acc_names:
                     self._acc_names[joined] = self.globals.fresh(joined, report=False)
                 joined = self._acc_names[joined]
-            ret = self.type_name(tl.type)
+            if row is None:
+                ret, body = self.type_name(tl.type), reader.read(tl, off)
+            else:
+                ret = self.type_name(vector(tl.type.scalar.kind, tl.type.cols))
+                body = reader.matrix_row(tl, off, row)
+            if isinstance(tl.type, Matrix) and _int_matrix(tl.type) and row is None:
+                ret = f"{self.type_name(vector(tl.type.scalar.kind, tl.type.cols))}" \
+                      f"[{tl.type.rows}]"  # held as its rows (passes/int_matrices)
             plist = ", ".join(f"int {p}" for p in params)
             self.accessors[key] = (joined, f"{ret} {joined}({plist})\n{{\n"
-                                   f"    return {reader.read(tl, off)};\n}}\n")
+                                   f"    return {body};\n}}\n")
         name = self.accessors[key][0]
         return f"{name}({', '.join(args)})"
 

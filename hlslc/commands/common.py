@@ -51,6 +51,7 @@ def options_from_args(args) -> Options:
         entry=getattr(args, "entry", None),
         profile=profile,
         default_major=args.major or "column",
+        lenient_unreachable=getattr(args, "lenient_unreachable", False),
     )
 
 

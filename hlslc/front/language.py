@@ -10,8 +10,9 @@ call in through three small hooks:
 * struct member functions -- `struct S { float v; float Get() { return v; } };` lowers each
   method to a function `S_Get` with the object as its first parameter `this` (`inout` when
   the body may write a field, else `in`, so a method of a cbuffer struct can be called);
-  inside, a field name reads `this.field` (`FieldSym`) and a call `Other()` of a method
-  declared earlier in the struct is `this.Other()`.  `s.Get()` is a call of it with `s`
+  inside, a field name reads `this.field` (`FieldSym`) and a call `Other()` of a sibling
+  method -- declared before or after it: every method is declared before any body is
+  lowered -- is `this.Other()`.  `s.Get()` is a call of it with `s`
   first.  No inheritance, no static members.
 * `min16float`, `min10float`, `min16int`, `min12int`, `min16uint` are float, int and uint:
   the minimum precision is a lower bound an implementation may exceed, so computing at 32 bits
@@ -188,26 +189,37 @@ class LanguageLowering:
     # --- member functions ---------------------------------------------------------------------
 
     def struct_methods(self, decl: ast.StructDecl, st: Struct) -> None:
-        """Lower the methods of `decl` (called once its type `st` is defined)."""
+        """Lower the methods of `decl` (called once its type `st` is defined).
+
+        A struct's body is one scope, as in C++: a method may call a sibling declared after
+        it.  So every method is first declared (a prototype, with its `this` direction
+        settled over the whole struct), then each body is lowered in order."""
         table = self._method_table()
         names = {m.name for m in decl.methods}
-        writers: set[str] = set()  # the methods so far whose `this` is inout
-        for m in decl.methods:
-            m = replace(m, body=_this_calls(m.body, names))
-            writes = _may_write_fields(m, {f.name for f in st.fields}, names - writers)
-            if writes:
-                writers.add(m.name)
-            mods = ("inout",) if writes else ()
+        methods = [replace(m, body=_this_calls(m.body, names)) for m in decl.methods]
+        writers = _writers(methods, {f.name for f in st.fields}, names)
+        fdecls = []
+        items = self.diags.items
+        for m in methods:
+            mods = ("inout",) if m.name in writers else ()
             this = ast.Param(mods, ast.TypeRef(st.name, span=m.span), "this", span=m.span)
             fdecl = ast.FunctionDecl(m.attributes, m.modifiers, m.return_type,
                                      f"{st.name}_{m.name}", (this, *m.params), m.semantic,
                                      m.body, span=m.span)
-            table[(st.name, m.name)] = fdecl.name  # before the body: a self-call is found
+            table[(st.name, m.name)] = fdecl.name
+            before = len(items)
+            if m.body is not None:
+                self.function_decl(replace(fdecl, body=None))  # the prototype
+            fdecls.append((fdecl, items[before:]))
+        for fdecl, reported in fdecls:
             self._method_struct = st
+            before = len(items)
             try:
                 self.function_decl(fdecl)
             finally:
                 self._method_struct = None
+            # The definition repeats the prototype's signature: say each thing once.
+            items[before:] = [d for d in items[before:] if d not in reported]
 
     def _method_table(self) -> dict[tuple[str, str], str]:
         table = getattr(self, "_methods", None)
@@ -260,6 +272,20 @@ def _root_name(e) -> str | None:
     while isinstance(e, (ast.Member, ast.Index)):
         e = e.base
     return e.name if isinstance(e, ast.Name) else None
+
+
+def _writers(methods: list, fields: set[str], names: set[str]) -> set[str]:
+    """The methods whose `this` must be inout: those that may store into a field, directly
+    or through a sibling that does (the least fixpoint, so mutual calls settle)."""
+    writers: set[str] = set()
+    changed = True
+    while changed:
+        changed = False
+        for m in methods:
+            if m.name not in writers and _may_write_fields(m, fields, names - writers):
+                writers.add(m.name)
+                changed = True
+    return writers
 
 
 def _may_write_fields(m: ast.FunctionDecl, fields: set[str], readers: set[str]) -> bool:

@@ -20,18 +20,29 @@ backend already runs (the NumPy backend under its execution masks):
   cannot leave the one-trip loop as itself: it sets a flag and breaks, and
   `if (flag) continue;` after the loop finishes the job.
 
-Case groups are scopes of their own (a declaration in one group is not visible in the next,
-unlike C, where the whole body is one scope).  Attributes `[branch]` and `[flatten]` go on
-the generated `if`s; `[call]` and `[forcecase]` only choose an implementation in FXC and are
-accepted and ignored.
+The switch body is one scope, as in C and C++ (and as FXC and glslang's HLSL front end
+accept): a variable declared at the top of one case group is visible in the groups after it,
+and keeps its value when control falls through (`case 0: int x = 1; case 1: x += 2;`).  Such
+a variable is declared before the switch and its declaration in the group becomes an
+assignment, so the IR's block scoping still holds; a group entered directly by its label
+skips that assignment and reads zero (C leaves it unspecified; a Declare without an
+initializer is zero in the IR).  C++ -- and so DXC -- rejects a label that bypasses an
+initialised declaration still in scope; we follow FXC and glslang, which accept it
+(docs/semantics.md, "switch").  Nested blocks inside a group remain scopes of their own.
+
+Attributes `[branch]` and `[flatten]` go on the generated `if`s; `[call]` and `[forcecase]`
+only choose an implementation in FXC and are accepted and ignored.
 """
 
 from __future__ import annotations
 
 from hlslc.front import ast
 from hlslc.front.convert import coerce, is_error
+from hlslc.front.scope import Scope
 from hlslc.ir import nodes as ir
 from hlslc.ir.types import BOOL, INT, Scalar, ScalarKind
+from hlslc.ir.walk import map_children, nodes
+from hlslc.record import replace
 from hlslc.source import Span
 
 _TERMINATORS = (ast.Break, ast.Return, ast.Continue, ast.Discard)
@@ -129,17 +140,31 @@ class SwitchLowering:
             cond = eq if cond is None else ir.Binary("||", cond, eq, BOOL, span)
         return cond
 
-    def _group_block(self, case: ast.SwitchCase, strip_break: bool) -> ir.Block:
-        stmts = list(case.body)
-        if strip_break:
-            stmts = _strip_trailing_break(stmts)
-        return self.block(ast.Block(tuple(stmts), span=case.span))
+    def _group_blocks(self, s: ast.Switch, strip_break: bool,
+                      out: list[ir.Stmt]) -> list[ir.Block]:
+        """Each group's statements as a Block, all in one scope (the switch body's); the
+        declarations a later group names are hoisted into `out`, before the switch."""
+        saved, saved_pre = self.scope, self._pre
+        self.scope = Scope(saved)
+        blocks: list[ir.Block] = []
+        try:
+            for case in s.cases:
+                stmts = list(case.body)
+                if strip_break:
+                    stmts = _strip_trailing_break(stmts)
+                body: list[ir.Stmt] = []
+                for sub in stmts:
+                    self.stmt(sub, body)
+                blocks.append(ir.Block(tuple(body), case.span))
+        finally:
+            self.scope, self._pre = saved, saved_pre
+        return _hoist_shared(blocks, out)
 
     def _chain(self, s, var, labels, attrs, out) -> None:
         default_block: ir.Block | None = None
         arms: list[tuple[ir.Expr, ir.Block]] = []
-        for case, row in zip(s.cases, labels, strict=True):
-            block = self._group_block(case, strip_break=True)
+        blocks = self._group_blocks(s, True, out)
+        for case, row, block in zip(s.cases, labels, blocks, strict=True):
             if any(lit is None for lit in row):
                 default_block = block  # the other labels of its group are moot: it matches
                 continue
@@ -161,8 +186,9 @@ class SwitchLowering:
         self._switch_stack().append(ctx)
         self.loop_depth += 1
         try:
+            blocks = self._group_blocks(s, False, out)
             last = len(s.cases) - 1
-            for i, (case, row) in enumerate(zip(s.cases, labels, strict=True)):
+            for i, (case, row, block) in enumerate(zip(s.cases, labels, blocks, strict=True)):
                 match = self._matches(var, row, case.span)
                 if any(lit is None for lit in row):
                     other = ir.Unary("!", any_label, BOOL, span) if any_label is not None \
@@ -171,7 +197,6 @@ class SwitchLowering:
                                                                   span)
                 cond = match if i == 0 else ir.Binary("||", ir.Load(ft, span), match, BOOL,
                                                        span)
-                block = self._group_block(case, strip_break=False)
                 if i == last and any(lit is None for lit in row):
                     # A last group with `default` runs whenever control reaches it (a
                     # lane that matched nothing, or fell through): no test, so a body
@@ -223,6 +248,45 @@ class SwitchLowering:
         out.append(ir.Assign(ir.Load(ctx.cont, span), ir.Literal(BOOL, True, span), span))
         out.append(ir.Break(span))
         return True
+
+
+def _hoist_shared(blocks: list[ir.Block], out: list[ir.Stmt]) -> list[ir.Block]:
+    """Declare before the switch (into `out`) each variable a group declares at its top level
+    and a later group reads or writes; its Declare in the group becomes an Assign of the
+    initializer (or nothing).  Other declarations stay where they are (IR unchanged)."""
+    used_later: set[ir.Var] = set()
+    later: list[set[ir.Var]] = []
+    for block in reversed(blocks):
+        later.append(set(used_later))
+        used_later.update(x.var for x in nodes(block) if isinstance(x, ir.Load))
+    later.reverse()
+    result: list[ir.Block] = []
+    writable: dict[ir.Var, ir.Var] = {}  # a shared `const` local: assigned once, in its group
+    for block, after in zip(blocks, later, strict=True):
+        stmts: list[ir.Stmt] = []
+        changed = False
+        for st in block.stmts:
+            if isinstance(st, ir.Declare) and st.var in after:
+                var = st.var
+                if var.const:
+                    writable[st.var] = var = replace(var, const=False)
+                out.append(ir.Declare(var, None, st.span))
+                changed = True
+                if st.init is not None:
+                    stmts.append(ir.Assign(ir.Load(var, st.span), st.init, st.span))
+                continue
+            stmts.append(st)
+        result.append(ir.Block(tuple(stmts), block.span) if changed else block)
+    if writable:
+        result = [_rename(b, writable) for b in result]
+    return result
+
+
+def _rename(node, names: dict[ir.Var, ir.Var]):
+    """`node` with every Load of a var in `names` reading its replacement instead."""
+    if isinstance(node, ir.Load) and node.var in names:
+        return ir.Load(names[node.var], node.span)
+    return map_children(node, lambda child: _rename(child, names))
 
 
 def _strip_trailing_break(stmts: list[ast.Stmt]) -> list[ast.Stmt]:

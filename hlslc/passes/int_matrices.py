@@ -14,8 +14,16 @@ rewrite.  Whatever computes a whole matrix is written row by row:
   and component picks (the table's own formula for `mul`: row by column in k order).
 
 Matrices with one row or one column are already vectors in the GLSL writer and are left
-alone; so are integer matrices inside structs and cbuffers, which the writer still reports
-as unsupported.  The NumPy backend has integer matrices natively and never runs this pass.
+alone.  A cbuffer member keeps its matrix type (its D3D layout and the packer depend on it):
+the GLSL cbuffer reader (back/glsl_cbuffer) reads a row `Index(Load(u), r)` straight from
+the registers, and a whole-value use (an initializer, an assignment, an argument, a
+return) is given as its rows, `Construct(rows, (u[0], u[1], ...))`.  A struct field of
+integer-matrix type keeps its type in the IR too, while the GLSL writer declares it as
+the row array (`held_type`): reads of a row are `s.m[r]` as they are, a whole read is
+given as its rows, a store into it is one store per row, and a struct value built by
+`Construct` gets the field as rows.  Arrays of integer matrices work the same way,
+element by element.  The NumPy backend has integer matrices
+natively and never runs this pass.
 
 Invariants: the result keeps every `hlslc.ir.nodes` invariant (rows are pure expressions of
 pure operands, repeated rather than bound: IR expressions have no effects); variables and
@@ -32,6 +40,7 @@ from hlslc.ir.types import (
     Array,
     Matrix,
     Scalar,
+    Struct,
     Type,
     Vector,
     array,
@@ -52,8 +61,13 @@ def _held(t: Type) -> Type:
         return array(vector(t.scalar.kind, t.cols), t.rows)
     if isinstance(t, Array):
         inner = _held(t.element)
-        return t if inner is t.element else array(inner, t.size)
+        return t if inner is t.element else array(inner, t.length)
     return t
+
+
+def held_type(t: Type) -> Type:
+    """How GLSL holds `t` (the GLSL writer declares integer-matrix struct fields so)."""
+    return _held(t)
 
 
 def _uses_imat(module: ir.Module) -> bool:
@@ -116,7 +130,7 @@ class _Rows:
     def run(self) -> ir.Module:
         m = self.m
         globals_ = tuple(replace(g, var=self.var(g.var),
-                                 init=None if g.init is None else self.expr(g.init))
+                                 init=None if g.init is None else self.whole(g.init))
                          for g in m.globals)
         functions = tuple(ir.Function(self.sig(f.sig), self.block(f.body))
                           for f in m.functions)
@@ -133,11 +147,22 @@ class _Rows:
             return self.block(s)
         if isinstance(s, ir.Declare):
             return replace(s, var=self.var(s.var),
-                           init=None if s.init is None else self.expr(s.init))
+                           init=None if s.init is None else self.whole(s.init))
         if isinstance(s, ir.Call):
             return replace(s, callee=self.sig(s.callee),
-                           args=tuple(self.expr(a) for a in s.args),
+                           args=tuple(self.whole(a) for a in s.args),
                            result=None if s.result is None else self.var(s.result))
+        if isinstance(s, ir.Assign):
+            target, value = self.expr(s.target), self.whole(s.value)
+            if _is_imat(target.type):  # a struct field: stored row by row
+                t = target.type
+                return ir.Block(tuple(
+                    ir.Assign(_row(target, r, t, s.span), ir.Index(
+                        value, ir.Literal(INT, r, s.span), vector(t.scalar.kind, t.cols),
+                        s.span), s.span) for r in range(t.rows)), s.span)
+            return replace(s, target=target, value=value)
+        if isinstance(s, ir.Return) and s.value is not None:
+            return replace(s, value=self.whole(s.value))
         if isinstance(s, ir.If):
             return replace(s, cond=self.expr(s.cond), then=self.block(s.then),
                            orelse=None if s.orelse is None else self.block(s.orelse))
@@ -148,6 +173,11 @@ class _Rows:
         return map_children(s, self.expr)
 
     # --- expressions ------------------------------------------------------------------------
+
+    def whole(self, root: ir.Expr) -> ir.Expr:
+        """`root` rewritten, as a whole value: a uniform integer matrix (which keeps its
+        matrix type, module docstring) becomes the array of its rows."""
+        return _as_rows(self.expr(root))
 
     def expr(self, root: ir.Expr) -> ir.Expr:
         done: dict[int, ir.Expr] = {}
@@ -188,12 +218,23 @@ class _Rows:
                 joined = part if joined is None else ir.Binary(
                     "&&" if e.name == "all" else "||", joined, part, t, span)
             return joined
+        if isinstance(e, ir.Construct) and isinstance(t, (Struct, Array)):
+            # a struct or array value: its integer-matrix parts are given as their rows
+            args = tuple(_as_rows(a) for a in e.args)
+            held = _held(t)
+            if held is t and all(a is b for a, b in zip(args, e.args, strict=True)):
+                return e
+            return replace(e, type=held, args=args)
         if not _is_imat(t):
             if any(_is_imat(getattr(c, "type", None)) for c in _expr_children(old)) and \
                     not isinstance(e, ir.Index):
                 return old  # not expressible: the writer reports the integer matrix
             return e
         assert isinstance(t, Matrix)
+        if isinstance(e, (ir.Index, ir.Member)):
+            # an element of a held array or a struct field: already the row array in GLSL
+            # (its rewritten base must be kept: the base's variable may have been replaced)
+            return e
         row_t = vector(t.scalar.kind, t.cols)
         held = _held(t)
         if isinstance(e, ir.Construct):
@@ -281,6 +322,21 @@ class _Rows:
             return self.node(c, c)
         return ir.Construct(vector(kind, len(comps)), tuple(comps), span) \
             if len(comps) > 1 else comps[0]
+
+
+def _as_rows(e: ir.Expr) -> ir.Expr:
+    """`e` (already rewritten) in held form as a whole value: an expression that kept its
+    integer-matrix type (a uniform, a struct field), or an array of them, is rebuilt from
+    its rows (pure reads, repeated)."""
+    t = e.type
+    if _is_imat(t):
+        return ir.Construct(_held(t), tuple(_row(e, r, t, e.span) for r in range(t.rows)),
+                            e.span)
+    if isinstance(t, Array) and _held(t) is not t:
+        items = tuple(_as_rows(ir.Index(e, ir.Literal(INT, i, e.span), t.element, e.span))
+                      for i in range(t.length))
+        return ir.Construct(_held(t), items, e.span)
+    return e
 
 
 def _row(x: ir.Expr, r: int, old_type: Type, span) -> ir.Expr:

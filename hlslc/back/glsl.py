@@ -40,18 +40,20 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from hlslc.back import glsl_sync
 from hlslc.back.glsl_cbuffer import CBufferReader
 from hlslc.back.glsl_expr import ExprWriter, is_flat_matrix
 from hlslc.back.glsl_expr import _float_text as _float_text  # re-exported for the tests
 from hlslc.back.glsl_names import Namer
-from hlslc.back.glsl_resources import ResourceBinding, ResourceWriter, reflection_lines
 from hlslc.back.glsl_stage import normalize_semantic, write_main
 from hlslc.diagnostics import CompileError
 from hlslc.ir import nodes as ir
 from hlslc.ir.types import Matrix, Struct
 from hlslc.layout import BufferLayout, layout_cbuffer
 from hlslc.record import Record, field
+
+TYPE_CHECKING = False  # (not typing's: importing typing costs milliseconds)
+if TYPE_CHECKING:
+    from hlslc.back.glsl_resources import ResourceBinding
 
 
 class GlslShader(Record, frozen=False):  # (a record: `dataclasses` costs ~8 ms to import)
@@ -76,6 +78,25 @@ class GlslShader(Record, frozen=False):  # (a record: `dataclasses` costs ~8 ms 
 
 
 MainWriter = Callable[["GlslWriter"], str]
+
+
+class _NoResources:
+    """`glsl_resources.ResourceWriter`'s stand-in for a module that declares no resources
+    (most shaders): nothing to declare or bind, and no expression is rooted at a resource, so
+    every question the writer asks has ResourceWriter's "not mine" answer (None)."""
+
+    decls: tuple = ()
+    extensions: tuple = ()
+    bindings: tuple = ()
+
+    @staticmethod
+    def store(s: ir.Assign) -> None:
+        return None
+
+    element_read = _element_path = store
+
+
+_NO_RESOURCES = _NoResources()
 
 
 def emit_glsl(module: ir.Module, *, version: int = 430, remap_depth: bool = False,
@@ -118,7 +139,10 @@ def reflection_comment(shader: GlslShader) -> list[str]:
     for cbuffer, binding in shader.cbuffer_bindings.items():
         lines.append(f"//   cbuffer {cbuffer}: binding {binding}, "
                      f"block {shader.block_names.get(cbuffer, cbuffer)}")
-    lines += reflection_lines(shader.resources)
+    if shader.resources:
+        from hlslc.back.glsl_resources import reflection_lines
+
+        lines += reflection_lines(shader.resources)
     for old, new in shader.renames.items():
         lines.append(f"//   renamed {old} -> {new} (a GLSL reserved word or built-in)")
     return lines
@@ -188,19 +212,24 @@ class GlslWriter(ExprWriter):
         for g in m.globals:
             self.var_names[g.var] = self.globals.fresh(g.var.name)
         self._setup_cbuffers()
-        self.res = ResourceWriter(self)
-        self.res.scan()
+        if m.resources:  # (glsl_resources is imported only for a shader that has some)
+            from hlslc.back.glsl_resources import ResourceWriter
+
+            self.res = ResourceWriter(self)
+            self.res.scan()
+        else:
+            self.res = _NO_RESOURCES
 
         body: list[str] = []
         for g in m.globals:
             body.append(self._global(g))
         fn_texts = [self._function(f) for f in m.functions]
         main_text = self.main(self) if self.main is not None else ""
+        struct_texts = [self._struct(s) for s in m.structs]  # before check: field types
         self.diags.check()
 
         out = [f"#version {self.version} core", *self.extensions, *self.res.extensions, ""]
-        for s in m.structs:
-            out.append(self._struct(s))
+        out += struct_texts
         out += self._decls
         for text in self._block_decls():
             out.append(text)
@@ -225,9 +254,12 @@ class GlslWriter(ExprWriter):
     # --- structs -----------------------------------------------------------------------------
 
     def _struct(self, s: Struct) -> str:
+        from hlslc.passes.int_matrices import held_type  # (loaded by the GLSL pipeline)
+
         lines = [f"struct {self.struct_names[s.name]}", "{"]
         for f in s.fields:
-            lines.append(f"    {self.decl(f.type, self.field_names[(s.name, f.name)])};")
+            t = held_type(f.type)  # an integer matrix: its rows (passes/int_matrices)
+            lines.append(f"    {self.decl(t, self.field_names[(s.name, f.name)])};")
         if not s.fields:  # GLSL has no empty struct: one member no HLSL name can reach
             lines.append("    int hlslc_empty;")
         return "\n".join(lines) + "\n};\n"
@@ -275,6 +307,8 @@ class GlslWriter(ExprWriter):
     def _global(self, g: ir.Global) -> str:
         v = g.var
         if v.kind is ir.VarKind.SHARED:
+            from hlslc.back import glsl_sync
+
             return glsl_sync.shared_decl(self, g)
         init = self.expr(g.init) if g.init is not None else self.zero(v.type)
         if g.init is not None and not _is_constant_tree(g.init, self._const_globals):
@@ -362,8 +396,12 @@ class GlslWriter(ExprWriter):
         elif isinstance(s, ir.Discard):
             out.append(pad + "discard;")
         elif isinstance(s, ir.Barrier):  # compute statements: glsl_sync
+            from hlslc.back import glsl_sync
+
             out += [pad + line for line in glsl_sync.barrier_lines(s)]
         elif isinstance(s, ir.Atomic):
+            from hlslc.back import glsl_sync
+
             out.append(pad + glsl_sync.atomic_line(self, s))
         elif isinstance(s, ir.Return):
             out.append(pad + ("return;" if s.value is None else f"return {self.expr(s.value)};"))

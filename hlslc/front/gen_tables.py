@@ -152,7 +152,7 @@ def build() -> dict:
         for k in keys:
             action, arg = states[s][k]
             codes.append(index[arg] if action is Shift else ~rule_index[id(arg)])
-        rows.append((keyset_index[keys], tuple(codes)))
+        rows.append((keyset_index[keys], pack_codes(codes)))
 
     # What the contextual lexer reports as expected when nothing of a state matches.
     lex_sets: list[tuple[str, ...]] = []
@@ -182,6 +182,14 @@ def build() -> dict:
     }
 
 
+def pack_codes(codes: list[int]) -> bytes:
+    """A state's action codes as little-endian int16s: bytes unmarshal ~10x faster than a
+    tuple of ints (the table is most of _tables.py's load time); `lalr.codes` reads them."""
+    if any(not -32768 <= c < 32768 for c in codes):
+        raise ValueError("an action code does not fit 16 bits")
+    return b"".join(c.to_bytes(2, "little", signed=True) for c in codes)
+
+
 _COMMENTS = {
     "TERMINALS": "(name, regexp) in the order the lexer tries them; the first match wins.",
     "IGNORE": "Terminals skipped between tokens.",
@@ -191,8 +199,9 @@ _COMMENTS = {
               "single child,\n# kept children as (index, splice, Nones before) or None for "
               "all, Nones after)."),
     "KEYSETS": "The symbols (terminals and rules) one or more states have an action for.",
-    "STATES": ("Per state: (KEYSETS index, one code per symbol); code >= 0 shifts or goes to "
-               "that state,\n# code < 0 reduces by RULES[~code]."),
+    "STATES": ("Per state: (KEYSETS index, one code per symbol as little-endian int16 "
+               "bytes, lalr.codes);\n# code >= 0 shifts or goes to that state, code < 0 "
+               "reduces by RULES[~code]."),
     "LEX_EXPECTED_SETS": "Expected terminals when no terminal of a state matches ...",
     "LEX_EXPECTED": "... indexed per state.",
 }

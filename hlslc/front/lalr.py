@@ -20,11 +20,22 @@ nesting limit parser.py enforces; the table is only read, so one `Parser` serves
 
 from __future__ import annotations
 
+import sys
+
 from hlslc.front.lexer import Token, UnexpectedToken
 
 # How a reduction runs (see Parser.__init__): _SHAPE is the general case, the others are
 # shortcuts with the same result for the two commonest shapes.
 _PASS, _CALL, _SHAPE = "pass", "call", "shape"
+
+
+def codes(packed: bytes):
+    """A state's action codes from _tables.STATES (little-endian int16s, gen_tables.pack_codes),
+    as a sequence of ints."""
+    if sys.byteorder == "little":
+        return memoryview(packed).cast("h")
+    return [int.from_bytes(packed[i:i + 2], "little", signed=True)
+            for i in range(0, len(packed), 2)]
 
 
 class Rows(dict):
@@ -39,8 +50,8 @@ class Rows(dict):
         self._states = states
 
     def __missing__(self, state: int) -> dict[str, int]:
-        keyset, codes = self._states[state]
-        row = self[state] = dict(zip(self._keysets[keyset], codes, strict=True))
+        keyset, packed = self._states[state]
+        row = self[state] = dict(zip(self._keysets[keyset], codes(packed), strict=True))
         return row
 
 
@@ -160,4 +171,4 @@ class Parser:
                     return value
 
 
-__all__ = ["Parser", "Rows"]
+__all__ = ["Parser", "Rows", "codes"]

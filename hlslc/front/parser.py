@@ -11,10 +11,11 @@ How it works (the modules, in order):
   terminals, the LALR table, how each rule's children reach the builder); lexer.py and
   lalr.py run those tables the way Lark's contextual lexer and LALR parser would.  A process
   pays about 3 ms to set that up and never imports Lark.  When grammar.lark no longer matches
-  the tables' hash (edited, not regenerated), parsing fails with `StaleTables` (an internal
-  error naming the fix), never silently switching paths.  With HLSLC_PARSER=lark, Lark itself
-  runs the grammar instead (its analysis cached on disk in the user cache dir); both paths
-  give the same trees and the same diagnostics (tests/test_parser_tables.py).
+  the tables' hash (edited, not regenerated), parsing in a source checkout fails with
+  `StaleTables` (an internal error naming the fix), never silently switching paths (an
+  installed copy trusts the tables its build generated and tested).  With HLSLC_PARSER=lark,
+  Lark itself runs the grammar instead (its analysis cached on disk in the user cache dir);
+  both paths give the same trees and the same diagnostics (tests/test_parser_tables.py).
 - build.py holds what runs during a parse: the postlexer (`TypeNames`, which tells type
   names from other identifiers so the LALR(1) grammar needs no backtracking) and the
   builder, which makes each AST node at its reduction (lalr.Parser, or Lark with the
@@ -107,6 +108,14 @@ def _table_path() -> _Tables:
     return _TABLES
 
 
+def _in_checkout() -> bool:
+    """Whether hlslc runs from a source checkout (setup.py beside the package), the one place
+    grammar.lark gets edited: only there is it hashed against the tables (~0.4 ms of every
+    process).  An installed copy holds the tables its build generated and tested."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    return os.path.isfile(os.path.join(os.path.dirname(os.path.dirname(here)), "setup.py"))
+
+
 class StaleTables(RuntimeError):
     """_tables.py does not match grammar.lark: a build error, not the user's (exit 3)."""
 
@@ -121,10 +130,12 @@ def _fresh_tables() -> _Tables:
             _TABLES_FRESH = False
         else:
             try:
-                with open(GRAMMAR_PATH, "rb") as f:
-                    digest = _sha256_hex(f.read())
-            except OSError:
                 digest = None  # no grammar to compare with: trust the tables
+                if _in_checkout():
+                    with open(GRAMMAR_PATH, "rb") as f:
+                        digest = _sha256_hex(f.read())
+            except OSError:
+                pass
             _TABLES_FRESH = digest in (None, _tables.GRAMMAR_SHA256)
     if not _TABLES_FRESH:
         raise StaleTables(f"{os.path.dirname(GRAMMAR_PATH)}/_tables.py does not match "

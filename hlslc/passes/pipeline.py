@@ -51,6 +51,24 @@ def capabilities(target: str) -> frozenset[str]:
     return frozenset(importlib.import_module(_CAPABILITY_MODULES[target]).NATIVE)
 
 
+def _has_resources(module: ir.Module) -> bool:
+    """Whether `module` declares a resource or has a function taking one (what the resource
+    passes of `passes.resource_args` work on; without either they change nothing)."""
+    from hlslc.ir.types import is_resource
+
+    return bool(module.resources) or any(
+        is_resource(p.var.type) for f in module.functions for p in f.sig.params)
+
+
+def _support_names() -> frozenset[str]:
+    """What `resource_args.check_support` asks a target for: every resource method and
+    derivative (fwidth expands into ddx and ddy).  A target with all of them natively needs
+    no check."""
+    from hlslc.ir.intrinsics import QUAD_INTRINSICS, RESOURCE_METHODS
+
+    return frozenset(RESOURCE_METHODS) | (frozenset(QUAD_INTRINSICS) - {"fwidth"}) | {"ddx"}
+
+
 def verifying() -> bool:
     return os.environ.get("HLSLC_VERIFY") == "1"
 
@@ -70,18 +88,25 @@ def user_rewrites(module: ir.Module, *, stable: bool = False, fast=()) -> ir.Mod
     return module
 
 
-def _passes(target: str, discard_flag: ir.Var | None = None) -> list[tuple[str, Pass]]:
+def _passes(target: str, discard_flag: ir.Var | None = None,
+            module: ir.Module | None = None) -> list[tuple[str, Pass]]:
+    """The passes for `target`; given the `module` they will run on, the resource passes are
+    left out when it has no resource (they would return it unchanged)."""
     from hlslc.passes.legalize import legalize
 
     native = capabilities(target)
     out: list[tuple[str, Pass]] = []
-    # Resources passed to functions: one clone per distinct tuple of globals (both writers
-    # bind textures, samplers and buffers by global name).
-    from hlslc.passes.resource_args import check_support, specialize_resource_args
+    if module is None or _has_resources(module):
+        # Resources passed to functions: one clone per distinct tuple of globals (both
+        # writers bind textures, samplers and buffers by global name).
+        from hlslc.passes.resource_args import specialize_resource_args
 
-    out.append(("resource_args", specialize_resource_args))
-    out.append(("resource_support", lambda m: check_support(m, native, target)))
-    if target == "glsl":
+        out.append(("resource_args", specialize_resource_args))
+    if module is None or not _support_names() <= native:
+        from hlslc.passes.resource_args import check_support
+
+        out.append(("resource_support", lambda m: check_support(m, native, target)))
+    if target == "glsl" and (module is None or _has_resources(module)):
         from hlslc.passes.resource_args import constant_offsets
 
         out.append(("texel_offsets", constant_offsets))
@@ -121,7 +146,7 @@ def prepare(module: ir.Module, target: str, *, verify: bool | None = None,
         from hlslc.ir.verify import verify_module
 
         verify_module(module, after="lowering")
-    for name, run in _passes(target, discard_flag):
+    for name, run in _passes(target, discard_flag, module):
         module = run(module)
         if check:
             verify_module(module, after=name)

@@ -131,4 +131,5 @@ def test_compile_target_numpy_prints_module(tmp_path, capsys):
     out = capsys.readouterr().out
     assert rc == 0
     assert "def f_main(g, m, v_c):" in out \
-        and "rt.min(rt.max(v_c, kf_0p0), kf_1p0)" in out  # saturate, legalized
+        and "rt.min(rt.max((v_c, (v_c := None))[0], kf_0p0), kf_1p0)" in out  # saturate,
+    # legalized; v_c's last use is a move (hlslc.back.numpy_live)

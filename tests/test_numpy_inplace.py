@@ -10,6 +10,8 @@ overwrite a temporary no variable can see (`np_rt._scratch`).
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
@@ -32,9 +34,9 @@ def rt(request):
 def test_the_reference_count_probe_tells_temporaries_from_variables():
     assert np_rt._TEMP_REFS == 2  # CPython 3.11+: the callee's local and getrefcount's own
     held = np.ones(4)
-    assert not np_rt._scratch(held, 3)
-    assert np_rt._scratch(np.ones(4), np_rt._TEMP_REFS)
-    assert not np_rt._scratch(held[1:], np_rt._TEMP_REFS)  # a view: its base is shared
+    assert not np_rt._scratch(3, held)
+    assert np_rt._scratch(np_rt._TEMP_REFS, np.ones(4))
+    assert not np_rt._scratch(np_rt._TEMP_REFS, held[1:])  # a view: its base is shared
 
 
 def test_named_values_are_never_overwritten(rt):
@@ -101,7 +103,9 @@ def test_emitted_code_keeps_values_and_divides_exactly(dtype):
     ev = load_function(compile_source(SRC, "t.hlsl", Options()).module, "F", dtype=dtype)
     src = ev.source
     assert "* kf_0p125" in src and "* kf_0p25" in src  # / 8 and / 4: exact reciprocals
-    assert "/ kf_3p0" in src and "/ kf_65536p0" in src  # 1/3 inexact; 2^-16 out of range
+    # 1/3 inexact; 2^-16 out of range: real divisions (a moved operand's is `rt.div_`)
+    assert re.search(r"/ kf_3p0|div_\(.*, kf_3p0\)", src)
+    assert re.search(r"/ kf_65536p0|div_\(.*, kf_65536p0\)", src)
     f = np.dtype(dtype).type
     rng = np.random.default_rng(2)
     x = rng.normal(size=1000).astype(dtype)

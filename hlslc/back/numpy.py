@@ -28,6 +28,9 @@ Invariants:
 * Maximal lane-invariant expressions and lane-invariant calls are memoized per evaluator call
   (`ExprWriter._memo`, the cache `g['#u']`), keyed by the identity of what they read;
   they are evaluated where they stand, so the cache changes no value, only how often.
+* The finished text goes through `numpy_live.add_moves`: a local's load that no later path
+  reads is a move (`(v, (v := None))[0]`), so the runtime may write a result into its array
+  (`hlslc.run.np_scratch`: only when the reference count proves nothing else holds it).
 * Only names from `hlslc.back.numpy_names` and numbers from `number_literal` are spliced into
   the text, so the emitted module is safe to exec whatever the HLSL identifiers are.
 * Output is deterministic: names come from source order, never from ids or sets.
@@ -37,6 +40,7 @@ from __future__ import annotations
 
 from hlslc.back.numpy_batch import BatchCtx, BatchWriter
 from hlslc.back.numpy_expr import ExprWriter
+from hlslc.back.numpy_live import add_moves
 from hlslc.back.numpy_names import (
     batched_name,
     check_ident,
@@ -59,6 +63,7 @@ from hlslc.back.numpy_uniform import (
 from hlslc.ir import nodes as ir
 from hlslc.ir.types import (
     Array,
+    Buffer,
     Scalar,
     ScalarKind,
     Struct,
@@ -162,7 +167,7 @@ class _ModuleWriter:
             "",
         ]
         parts = head + self.const_lines + self.zero_lines + self.batched_lines
-        return "\n".join(parts) + "\n\n\n" + "\n\n\n".join(bodies) + "\n"
+        return add_moves("\n".join(parts) + "\n\n\n" + "\n\n\n".join(bodies) + "\n")
 
     def const(self, t: Type, value) -> str:
         kind = kind_code(t)
@@ -392,11 +397,30 @@ class _FunctionWriter(BatchWriter, ExprWriter, Record, frozen=False):
         root = root_var(target)
         if root is None:
             raise ValueError("assignment target is not an l-value")
+        if root.kind is ir.VarKind.RESOURCE:  # a store into a RW buffer element
+            self._resource_store(target, value)
+            return
         mask = self._mask_code() if self.need_merge(root) else None
         if root.kind is ir.VarKind.UNIFORM:
             raise ValueError(f"assignment to uniform '{root.name}'")
         lhs = self._var_ref(root)
         self.line(f"{lhs} = {self._update(target, value, mask)}")
+
+    def _resource_store(self, target: ir.Expr, value: str) -> None:
+        """`buf[i] = v` / `buf[i].m.n = v`: always under the mask (a lane that is not active
+        must not write), through hlslc.run.np_texture's buf_store."""
+        path: list[str] = []
+        t = target
+        while isinstance(t, ir.Member):
+            path.insert(0, t.name)
+            t = t.base
+        if not isinstance(t, ir.Index) or not isinstance(t.base.type, Buffer) or \
+                self.bmode is not None:  # an error when run, not when the module is written
+            self.line("rt.unsupported_store()")
+            return
+        keys = "".join(f"{key_literal(k)}, " for k in path)
+        self.line(f"rt.buf_store({self.expr(t.base)}, {self.expr(t.index)}, {value}, "
+                  f"{self._mask_code()}, ({keys}))")
 
     def _update(self, target: ir.Expr, value: str, mask: str | None) -> str:
         """The new value of target's root variable after `target = value` under `mask`."""

@@ -61,6 +61,7 @@ NATIVE: dict[str, str] = {name: name for name in (
     "Sample", "SampleBias", "SampleLevel", "SampleGrad", "SampleCmp", "SampleCmpLevelZero",
     "Gather", "GatherGreen", "GatherBlue", "GatherAlpha", "GatherCmp", "CalculateLevelOfDetail",
     "CalculateLevelOfDetailUnclamped", "Load", "TextureSize", "TextureLevels", "BufferLength",
+    "LoadBytes", "LoadMS", "TextureSamples",
     "ddx", "ddy", "ddx_coarse", "ddy_coarse", "ddx_fine", "ddy_fine")}
 
 _ELEMENTWISE = frozenset(
@@ -287,4 +288,6 @@ class ExprWriter:
                 args = [self.expr(a) for a in e.args]
         else:
             args = [self.expr(a) for a in e.args]
+        if e.name == "LoadBytes":  # Load/Load2/3/4: the word count is the result's size
+            args.append(str(e.type.size if isinstance(e.type, Vector) else 1))
         return f"rt.{fn}({', '.join(args)})"

@@ -45,7 +45,9 @@ def written_statics(module: ir.Module) -> set[int]:
                                if p.direction is not ir.ParamDir.IN)
             for t in targets:
                 v = root_var(t)
-                if v is not None and v.kind is ir.VarKind.STATIC:
+                # a RW resource written anywhere is per-lane state too: its reads are never
+                # memoized and no call runs once for all lanes (hlslc.run.np_texture.buf_store)
+                if v is not None and v.kind in (ir.VarKind.STATIC, ir.VarKind.RESOURCE):
                     out.add(id(v))
     return out
 
@@ -153,7 +155,7 @@ class Uniformity:
     def var_uniform(self, v: ir.Var) -> bool:
         if v.kind is ir.VarKind.UNIFORM:
             return True
-        if v.kind is ir.VarKind.STATIC:
+        if v.kind in (ir.VarKind.STATIC, ir.VarKind.RESOURCE):
             return id(v) not in self.written_statics
         return id(v) not in self.varying
 

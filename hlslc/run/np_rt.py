@@ -26,10 +26,12 @@ flush is what keeps `np.power` off its ~60 ns/element underflow path.  `pow` fol
 from __future__ import annotations
 
 import math
+import operator
 import sys
 
 import numpy as np
 
+from hlslc.run.np_scratch import _TEMP_REFS, _binary_op, _fits, _fresh, _scratch
 from hlslc.run.np_texture import BufferMethods, TextureMethods
 
 FLOAT_DTYPES = {"float16": np.float16, "float32": np.float32, "float64": np.float64}
@@ -98,7 +100,7 @@ class Runtime(TextureMethods, BufferMethods):
         """A vector/matrix from parts whose components, concatenated, are its components."""
         dtype = np.result_type(*parts)
         lanes = max(np.shape(p)[-1] for p in parts)
-        count = int(np.prod(shape))
+        count = math.prod(shape)  # (np.prod costs microseconds per call)
         out = np.empty((count, lanes), dtype=dtype)
         k = 0
         for p in parts:
@@ -216,6 +218,12 @@ class Runtime(TextureMethods, BufferMethods):
         r = np.bitwise_and(np.bitwise_xor(av, bv), mb)
         r ^= bv
         return r.view(a.dtype)
+
+    # `a op b` where emitted code moved a dead local into an operand (hlslc.back.numpy_live)
+    add_ = staticmethod(_binary_op(operator.add, np.add))
+    sub_ = staticmethod(_binary_op(operator.sub, np.subtract))
+    mul_ = staticmethod(_binary_op(operator.mul, np.multiply))
+    div_ = staticmethod(_binary_op(operator.truediv, np.divide))
 
     # --- lane-invariant values memoized per evaluator call -------------------------------------
 
@@ -526,13 +534,13 @@ class Runtime(TextureMethods, BufferMethods):
     def max(self, a, b):
         """D3D max (NumPy's fmax: the non-NaN operand); 'ieee' mode: np.maximum.  Into `a`
         itself when `a` is a temporary nobody else holds (`_scratch`)."""
-        if _scratch(a, sys.getrefcount(a)) and _fits(a, b):
+        if _scratch(sys.getrefcount(a), a) and _fits(a, b):
             return self._max(a, b, out=a)
         return self._max(a, b)
 
     def min(self, a, b):
         """D3D min (fmin), 'ieee': np.minimum; in place as `max` is."""
-        if _scratch(a, sys.getrefcount(a)) and _fits(a, b):
+        if _scratch(sys.getrefcount(a), a) and _fits(a, b):
             return self._min(a, b, out=a)
         return self._min(a, b)
 
@@ -541,7 +549,7 @@ class Runtime(TextureMethods, BufferMethods):
         return np.sqrt(d, out=d) if _fresh(d) else np.sqrt(d)
 
     def normalize(self, v):
-        scratch = _scratch(v, sys.getrefcount(v))
+        scratch = _scratch(sys.getrefcount(v), v)
         d = self.dot(v, v)  # a fresh array (einsum's output) except for one-lane inputs
         d = np.sqrt(d, out=d) if _fresh(d) else np.sqrt(d)
         if scratch and _fits(v, d):
@@ -575,7 +583,7 @@ class Runtime(TextureMethods, BufferMethods):
             return r.astype(np.float16)
         if self.F == np.float32:
             return self.pow32(x, y)
-        scratch = _scratch(x, sys.getrefcount(x))
+        scratch = _scratch(sys.getrefcount(x), x)
         x = np.asarray(x)
         y = np.asarray(y)
         if x.size and self._plain_exponent(y) and bool(x.min() >= 0):
@@ -736,43 +744,6 @@ except ImportError:  # pragma: no cover -- older NumPy
 
 _ALIVE = "#alive"  # the memo's list of key objects kept alive (not an int or tuple key)
 _MEMO_LIMIT = 1 << 14  # entries per call; beyond it values are recomputed (still correct)
-
-
-def _probe_refs() -> int:
-    """The reference count a method sees for an argument that is a temporary of its caller
-    (CPython 3.11: the callee's local and getrefcount's own argument), or 0 when a bound
-    variable would look the same -- then nothing is ever taken for scratch."""
-    class _P:
-        def m(self, a):
-            return sys.getrefcount(a)
-
-    p = _P()
-    temp = p.m(np.empty(1))
-    held = np.empty(1)
-    return temp if p.m(held) > temp else 0
-
-
-_TEMP_REFS = _probe_refs()
-
-
-def _scratch(a, refs: int) -> bool:
-    """Whether `a` (seen with `refs` references by an `rt` method it was passed to) is a
-    temporary array that only that call holds: an expression's fresh result, which no
-    variable, struct, memo or other array can see, so the call may overwrite it.  Emitted
-    code never keeps a reference it does not name, so the count is exact."""
-    return refs == _TEMP_REFS and type(a) is np.ndarray and a.base is None and \
-        a.flags.writeable and a.flags.c_contiguous
-
-
-def _fits(a: np.ndarray, b) -> bool:
-    """Whether a ufunc of (a, b) can write its result into `a`: same shape and dtype."""
-    b = np.asarray(b) if not isinstance(b, np.ndarray) else b
-    return a.dtype == b.dtype and np.broadcast_shapes(a.shape, b.shape) == a.shape
-
-
-def _fresh(a) -> bool:
-    """Whether `a` is an array this module made and owns (so it may be overwritten)."""
-    return isinstance(a, np.ndarray) and a.base is None and a.flags.writeable and a.ndim > 0
 
 
 def _one_lane(v) -> bool:

@@ -57,8 +57,8 @@ def test_json_file_and_positions():
     ('[s]\nAddressU = "REPEAT"\n',
      "s.toml:2:1: error: AddressU = 'REPEAT' is not one of WRAP, MIRROR, CLAMP, BORDER, "
      "MIRROR_ONCE"),
-    ('[s]\nFilter = "MINIMUM_MIN_MAG_MIP_POINT"\n',
-     "s.toml:2:1: error: Filter = 'MINIMUM_MIN_MAG_MIP_POINT' is not one of"),
+    ('[s]\nFilter = "MINIMUM_BILINEAR"\n',  # the reduction prefix with no such base filter
+     "s.toml:2:1: error: Filter = 'MINIMUM_BILINEAR' is not one of"),
     ('[s]\nMipLODBias = 20\n',
      "s.toml:2:1: error: MipLODBias = 20.0 is outside [-16, 15.99]"),
     ('[s]\nBorderColor = [1, 2]\n',

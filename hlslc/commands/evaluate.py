@@ -158,7 +158,7 @@ def _resources(module, inputs: dict, args) -> tuple[dict, dict]:
                 known = ", ".join(declared) or "none"
                 raise _fail(f"--texture: the shader has no texture named '{name}' "
                             f"(textures: {known})")
-            path, fmt = rest, "R8G8B8A8_UNORM"
+            path, fmt = rest, None  # R8G8B8A8_UNORM, or R32G32B32A32_FLOAT for .exr
             head, colon, tail = rest.rpartition(":")
             if colon and tail and "/" not in tail and not os.path.exists(rest):
                 path, fmt = head, tail

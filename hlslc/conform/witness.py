@@ -21,6 +21,16 @@ and directions, to lay out the lane words: the same flat leaves and word order a
 `hlslc.run.gl`, from `hlslc.run.contract`) and the cbuffer layouts (the expected bytes).  The
 HLSL the witness compiles is the case's own text.
 
+Textures and samplers: SPIRV-Cross combines each (texture, sampler) pair the HLSL uses into
+one GLSL sampler, `SPIRV_Cross_Combined<texture><sampler>` (`...<texture>SPIRV_Cross_Dummy
+Sampler` for Load / GetDimensions, which take no sampler), without a binding.  The witness
+gives each a `layout(binding = k)` of its own (texture units 0, 1, ...; a sampler uniform
+set through moderngl would be ignored for the shadow and cube-array types) and binds there
+the same hlslc.texture Texture and SamplerDesc the other executors get, as GL objects made by
+hlslc.texture.gl -- so the texels and sampler state are ours, the sampling code is not.
+Buffers (structured, typed, raw) are not bound: a case that declares one is a
+WitnessRejected naming it.
+
 Invariants: the tools run once per distinct program -- their GLSL is cached under
 `$HLSLC_CACHE_DIR` (default `~/.cache/hlslc/witness`) by the SHA-256 of the HLSL, defines,
 included files, tool versions and `_RECIPE` -- and a program glslang rejects, or whose
@@ -261,6 +271,8 @@ class Witness:
         self.glsl = translate(source + entry, case.defines, os.path.dirname(case.source_path))
         self.layouts = layout_module(module)
         self.poison = int(case.extra.get("poison", 0xCD))
+        self.glsl, self.combined = combined_samplers(self.glsl, module)
+        self._gl_objects: dict = {}
         self.ctx = get_context()
         try:
             self.program = self.ctx.compute_shader(self.glsl)
@@ -319,9 +331,42 @@ class Witness:
             buffers.append(buf)
         return buffers
 
+    def _bind_textures(self, resources: Mapping[str, Any] | None) -> None:
+        """Each combined sampler's texture and sampler state on its unit."""
+        from hlslc.texture.gl import GLSampler, GLTexture, bind
+        from hlslc.texture.sampler import SamplerDesc
+
+        resources = resources or {}
+        for unit, tex_name, samp_name, count, shadow in self.combined:
+            tex = resources.get(tex_name)
+            if tex is None:
+                raise ValueError(f"the witness needs texture '{tex_name}' (the case's "
+                                 f"[textures.{tex_name}])")
+            texes = tex if isinstance(tex, list) else [tex]
+            desc = resources.get(samp_name) if samp_name else None
+            if isinstance(desc, list):
+                raise WitnessRejected(f"sampler array '{samp_name}' is not bound by the witness")
+            if desc is None:
+                desc = SamplerDesc(Filter="COMPARISON_MIN_MAG_MIP_LINEAR") if shadow else \
+                    SamplerDesc()
+            if len(texes) != count:
+                raise ValueError(f"texture '{tex_name}' takes {count} texture(s)")
+            for k, t in enumerate(texes):
+                objs = []
+                for value, make in ((t, GLTexture), (desc, GLSampler)):
+                    key = (make.__name__, id(value))
+                    hit = self._gl_objects.get(key)
+                    if hit is None or hit[0] is not value:
+                        hit = self._gl_objects[key] = (value, make(value))
+                    objs.append(hit[1])
+                bind(unit + k, *objs)
+
     def __call__(self, inputs: Mapping[str, np.ndarray],
-                 uniforms: Mapping[str, Any] | None = None) -> dict[str, np.ndarray]:
+                 uniforms: Mapping[str, Any] | None = None,
+                 resources: Mapping[str, Any] | None = None) -> dict[str, np.ndarray]:
         arrays = contract.check_inputs(self.signature, inputs)
+        if self.combined:
+            self._bind_textures(resources)
         n = contract.lane_count(arrays, self.signature)
         groups = max(1, -(-n // LOCAL_SIZE))
         lanes = groups * LOCAL_SIZE
@@ -355,6 +400,49 @@ class Witness:
             vals = chunk != 0 if kind is ScalarKind.BOOL else chunk.view(_NP[kind])
             result[key] = vals.reshape((n,) + contract.leaf_shape(t))
         return result
+
+
+_COMBINED = re.compile(r"^uniform (\w+) (SPIRV_Cross_Combined(\w+?))(\[(\d+)\])?;$", re.M)
+DUMMY_SAMPLER = "SPIRV_Cross_DummySampler"
+
+
+def combined_samplers(glsl: str, module: ir.Module) -> tuple[str, list]:
+    """SPIRV-Cross's GLSL with a `layout(binding = k)` on every combined sampler, and
+    [(unit, texture name, sampler name or None, array count, shadow)] in declaration order.
+    The combined name is `SPIRV_Cross_Combined` + texture + sampler, split here on the
+    module's own texture and sampler names (the longest texture name that leaves a sampler)."""
+    from hlslc.ir.types import Buffer, Sampler, Texture
+
+    textures, samplers = [], {DUMMY_SAMPLER}
+    for res in module.resources:
+        base = array_base(res.var.type)
+        if isinstance(base, Texture):
+            textures.append(res.var.name)
+        elif isinstance(base, Sampler):
+            samplers.add(res.var.name)
+        elif isinstance(base, Buffer):
+            raise WitnessRejected(f"the witness binds textures and samplers only, not "
+                                  f"'{res.var.name}' ({base.hlsl})")
+    textures.sort(key=len, reverse=True)
+    out: list = []
+    unit = 0
+
+    def decl(m: re.Match) -> str:
+        nonlocal unit
+        gtype, name, rest, count = m.group(1), m.group(2), m.group(3), int(m.group(5) or 1)
+        tex = next((t for t in textures if rest.startswith(t) and rest[len(t):] in samplers),
+                   None)
+        if tex is None:
+            raise WitnessRejected(f"cannot tell the texture and sampler of SPIRV-Cross's "
+                                  f"combined sampler '{name}'")
+        samp = rest[len(tex):]
+        out.append((unit, tex, None if samp == DUMMY_SAMPLER else samp, count,
+                    gtype.endswith("Shadow")))
+        line = f"layout(binding = {unit}) {m.group(0)}"
+        unit += count
+        return line
+
+    return _COMBINED.sub(decl, glsl), out
 
 
 def load_witness(case, source: str, module: ir.Module, sig: ir.Signature) -> Witness:

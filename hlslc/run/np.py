@@ -36,7 +36,7 @@ from hlslc.passes.dce import unread_leaves
 from hlslc.passes.discard import may_discard
 from hlslc.run import contract
 from hlslc.run.np_rt import Runtime
-from hlslc.run.np_texture import bind_resources
+from hlslc.run.np_texture import bind_resources, written_buffers
 from hlslc.values import normalize_values
 
 # Lanes per chunk: Python and NumPy call overhead per chunk (about 1 ms for the reference PS
@@ -93,13 +93,23 @@ _CACHE_SIZE = 32
 
 
 def module_source(module: ir.Module, fp: str = "d3d") -> str:
-    """The emitted source of `module` (cached per module object and mode)."""
+    """The emitted source of `module` (cached per module object and mode).  The text depends
+    on the mode only through its two header lines (the arithmetic of a mode is the Runtime's),
+    so a module already emitted in the other mode is not emitted again: its header is
+    rewritten."""
     key = (id(module), fp)
     hit = _SOURCE_CACHE.get(key)
     if hit is not None and hit[0] is module:
         _SOURCE_CACHE.move_to_end(key)
         return hit[1]
-    src = emit_numpy(module, fp=fp)
+    other = next((k for k in (("d3d", "ieee"), ("ieee", "d3d")) if k[1] == fp), None)
+    done = _SOURCE_CACHE.get((id(module), other[0])) if other else None
+    if done is not None and done[0] is module:
+        a, b = other
+        src = done[1].replace(f"(fp mode {a})", f"(fp mode {b})", 1).replace(
+            f"FP = {a!r}", f"FP = {b!r}", 1)
+    else:
+        src = emit_numpy(module, fp=fp)
     _SOURCE_CACHE[key] = (module, src)  # the module is kept alive, so its id stays unique
     while len(_SOURCE_CACHE) > _CACHE_SIZE:
         _SOURCE_CACHE.popitem(last=False)
@@ -289,6 +299,8 @@ class Evaluator:
         result = {key: np.moveaxis(a, -1, 0) for key, a in out.items()}
         if discard is not None:
             result[contract.DISCARDED] = discard
+        for name, b in written_buffers(self.module, g0):  # RW buffers: what was left in them
+            result[name] = b.contents()
         return result
 
 

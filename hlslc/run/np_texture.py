@@ -31,6 +31,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from hlslc.run.np_buffers import (  # noqa: F401 -- BufferMethods etc. re-exported
+    _NO_RW,
+    BoundBuffer,
+    BufferMethods,
+    _Unbound,
+    bind_buffer,
+    declared_buffers,
+    written_buffers,
+)
 from hlslc.texture import sample as S
 from hlslc.texture.sampler import SamplerDesc
 from hlslc.texture.texture import Texture
@@ -48,9 +57,10 @@ class BoundTexture:
     say how much of the (N, 4) sample reaches the shader."""
 
     name: str
-    texture: Texture
+    texture: Texture  # sample 0's texels for a multisample texture
     components: int  # 1 for a scalar element
     kind: str  # 'f', 'i' or 'u'
+    multisample: MultisampleTexture | None = None
 
 
 @dataclass(frozen=True)
@@ -61,10 +71,44 @@ class _PerLane:
     index: np.ndarray  # (L,) int64, every value a valid element
 
 
-def bind_texture(name: str, t, texture: Texture) -> BoundTexture:
-    """Check that `texture` fits the IR type `t` (hlslc.ir.types.Texture) of variable `name`."""
+@dataclass(frozen=True)
+class MultisampleTexture:
+    """The texels of a Texture2DMS[Array]: one single-level 2D (array) Texture per sample
+    index, all of one size and format (D3D fixes neither the sample positions nor how a
+    resolve combines them; Load reads one sample exactly, so that is all that is kept)."""
+
+    samples: tuple  # Texture per sample index
+
+    def __post_init__(self) -> None:
+        if not self.samples:
+            raise ValueError("a multisample texture needs at least one sample")
+        first = self.samples[0]
+        for k, tex in enumerate(self.samples):
+            if (tex.kind, tex.array, tex.levels) != ("2d", first.array, 1) or \
+                    tex.codes[0].shape != first.codes[0].shape or tex.format != first.format:
+                raise ValueError(f"sample {k} is not a single-level 2D texture of sample 0's "
+                                 "size and format")
+
+    @property
+    def texture(self) -> Texture:  # what a BoundTexture's checks and TextureSize read
+        return self.samples[0]
+
+
+def bind_texture(name: str, t, texture) -> BoundTexture:
+    """Check that `texture` fits the IR type `t` (hlslc.ir.types.Texture) of variable `name`;
+    a Texture2DMS takes a MultisampleTexture."""
     from hlslc.ir.types import Scalar, scalar_of
 
+    if t.writable:
+        raise ValueError(f"'{name}' ({t.hlsl}): {_NO_RW}")
+
+    if t.multisample != isinstance(texture, MultisampleTexture):
+        raise ValueError(f"texture '{name}' is declared {t.hlsl}: give "
+                         + ("its samples as 'NAME.sample0', 'NAME.sample1', ..."
+                            if t.multisample else "mip levels, not multisample data"))
+    ms = texture if t.multisample else None
+    if ms is not None:
+        texture = ms.texture
     want = _KIND[t.shape]
     if texture.kind != want or texture.array != t.arrayed:
         have = f"{texture.kind}{' array' if texture.array else ''}"
@@ -77,7 +121,7 @@ def bind_texture(name: str, t, texture: Texture) -> BoundTexture:
         raise ValueError(f"texture '{name}' ({t.hlsl}) needs {need} format; "
                          f"{texture.format.name} is not")
     comps = 1 if isinstance(elem, Scalar) else elem.size
-    return BoundTexture(name, texture, comps, kind)
+    return BoundTexture(name, texture, comps, kind, ms)
 
 
 def quad_order(width: int, height: int) -> np.ndarray:
@@ -92,7 +136,7 @@ def quad_order(width: int, height: int) -> np.ndarray:
 
 class TextureMethods:
     """The resource methods and derivatives of `Runtime` (see the module docstring); buffer
-    reads come from `BufferMethods` below, mixed in with it."""
+    reads come from `hlslc.run.np_buffers.BufferMethods`, mixed in with it."""
 
     quads = False  # set by the evaluator when the lanes are 2x2 pixel quads (quad-major)
 
@@ -383,9 +427,39 @@ class TextureMethods:
     def _load2(self, t, _s, coord, offset=None):
         return self.Load(t, coord, offset)
 
+    def LoadMS(self, t, coord, sample, offset=None):
+        """Texture2DMS[Array].Load(coord, sample[, offset]) (22.4.7 ld2dms): one sample's texel,
+        exact; a sample index outside [0, count) or a texel out of range reads 0."""
+        if isinstance(t, _PerLane):
+            return self._split("_load_ms", t, None, (coord, sample, offset))
+        ms = t.multisample
+        tex = t.texture
+        size = 2 + (1 if tex.array else 0)
+        c = np.asarray(coord).reshape((size, -1))
+        lanes = np.shape(coord)[1:]
+        rows = c.T.astype(np.int64)
+        which = np.broadcast_to(np.asarray(sample).astype(np.int64).reshape(-1),
+                                (rows.shape[0],))
+        res = np.zeros((rows.shape[0], 4), np.float64)  # out-of-range sample: all zero
+        off = self._offset(offset, rows.shape[0], 2)
+        for k in np.unique(which):
+            if not 0 <= k < len(ms.samples):
+                continue
+            sel = which == k
+            res[sel] = S.load(ms.samples[int(k)], rows[sel], np.zeros(int(sel.sum()), np.int64),
+                              offset=None if off is None else off[sel])
+        return self._out(t, res, lanes)
+
+    def _load_ms(self, t, _s, coord, sample, offset=None):
+        return self.LoadMS(t, coord, sample, offset)
+
+    @staticmethod
+    def TextureSamples(t):
+        return np.array([len(t.multisample.samples) if t.multisample else 1], np.uint32)
+
     def TextureSize(self, t, lod=None):
         tex = t.texture
-        lv = np.asarray(0 if lod is None else lod).astype(np.int64)
+        lv = np.asarray([0] if lod is None else lod).astype(np.int64)  # MS/RW: no mip operand
         flat = lv.reshape(-1)
         count = len([k for k in S.get_dimensions(tex, 0) if k != "levels"])
         out = np.zeros((count, flat.size), np.uint32)
@@ -428,6 +502,9 @@ def bind_resources(module, given) -> dict:
             if value is None:
                 out[name] = _Unbound(name, base)
                 continue
+            if base.multisample and not count and isinstance(value, (list, tuple)) and \
+                    all(isinstance(v, Texture) for v in value):
+                value = MultisampleTexture(tuple(value))  # [sample 0, sample 1, ...]
             items = value if isinstance(value, list) else [value]
             if count and len(items) != count:
                 raise ValueError(f"texture array '{name}' has {count} elements; "
@@ -446,23 +523,6 @@ def bind_resources(module, given) -> dict:
     if given:
         raise ValueError(f"no texture or sampler named '{sorted(given)[0]}' in the shader")
     return out
-
-
-class _Unbound:
-    """Stands in for a resource the caller did not give: any use is a clear error."""
-
-    def __init__(self, name: str, t) -> None:
-        self.name, self.type = name, t
-
-    def __getattr__(self, attr):
-        from hlslc.ir.types import Texture as TextureType
-
-        if isinstance(self.type, TextureType):
-            how = (f"give its mip levels as '{self.name}.mip0', '{self.name}.mip1', ... "
-                   "(hlslc eval IN.npz or --texture, or resources= from Python)")
-        else:
-            how = f"give its elements as '{self.name}' (a record array) in IN.npz"
-        raise ValueError(f"'{self.name}' ({self.type.hlsl}) is not bound: {how}")
 
 
 # --- resources from files (hlslc eval, conformance cases) --------------------------------------
@@ -487,18 +547,6 @@ def declared_textures(module) -> dict:
         base = t.element if isinstance(t, Array) else t
         if isinstance(base, TextureType):
             out[res.var.name] = base
-    return out
-
-
-def declared_buffers(module) -> set[str]:
-    """The names of the module's buffer resources."""
-    from hlslc.ir.types import Array, Buffer
-
-    out = set()
-    for res in getattr(module, "resources", ()):
-        t = res.var.type
-        if isinstance(t.element if isinstance(t, Array) else t, Buffer):
-            out.add(res.var.name)
     return out
 
 
@@ -534,12 +582,15 @@ def split_texture_inputs(module, arrays: dict) -> tuple[dict, dict]:
     declared = declared_textures(module)
     levels: dict[str, dict[int, np.ndarray]] = {}
     formats: dict[str, str] = {}
+    samples: dict[str, dict[int, np.ndarray]] = {}
     rest = {}
     for key, value in arrays.items():
-        m = re.fullmatch(r"(.+)\.(mip(\d+)|format)", key)
+        m = re.fullmatch(r"(.+)\.(mip(\d+)|sample(\d+)|format)", key)
         if m and m.group(1) in declared:
             if m.group(2) == "format":
                 formats[m.group(1)] = str(np.asarray(value).reshape(-1)[0])
+            elif m.group(4) is not None:
+                samples.setdefault(m.group(1), {})[int(m.group(4))] = value
             else:
                 levels.setdefault(m.group(1), {})[int(m.group(3))] = value
         else:
@@ -552,20 +603,48 @@ def split_texture_inputs(module, arrays: dict) -> tuple[dict, dict]:
         textures[name] = texture_from_levels(name, declared[name],
                                              [by_level[k] for k in range(len(by_level))],
                                              formats.get(name))
+    for name, by_sample in samples.items():
+        t = declared[name]
+        if not t.multisample:
+            raise ValueError(f"texture '{name}' ({t.hlsl}) is not multisampled: give "
+                             f"'{name}.mip0', ..., not '{name}.sample0'")
+        if name in levels:
+            raise ValueError(f"texture '{name}': give samples or mip levels, not both")
+        if sorted(by_sample) != list(range(len(by_sample))):
+            raise ValueError(f"texture '{name}': samples must be sample0, sample1, ... without "
+                             "gaps")
+        from hlslc.ir.types import texture as texture_type
+
+        flat = texture_type(t.shape, t.element, t.arrayed)
+        try:
+            textures[name] = MultisampleTexture(tuple(
+                texture_from_levels(name, flat, [by_sample[k]], formats.get(name))
+                for k in range(len(by_sample))))
+        except ValueError as exc:
+            raise ValueError(f"texture '{name}': {exc}") from None
+    for name, t in declared.items():
+        if t.multisample and name in levels:
+            raise ValueError(f"texture '{name}' is {t.hlsl}: give its samples as "
+                             f"'{name}.sample0', '{name}.sample1', ... (not mip levels)")
     for name in formats:
-        if name not in levels:
+        if name not in levels and name not in samples:
             raise ValueError(f"'{name}.format' given without '{name}.mip0'")
     return rest, textures
 
 
-def texture_from_image(name: str, t, path: str, fmt: str = "R8G8B8A8_UNORM") -> Texture:
-    """A 2D texture with its full mip chain (box-filtered) from an image file (Pillow)."""
+def texture_from_image(name: str, t, path: str, fmt: str | None = None) -> Texture:
+    """A 2D texture with its full mip chain (box-filtered) from an image file: PNG and the
+    other 8-bit formats through Pillow (default R8G8B8A8_UNORM), OpenEXR files (.exr) through
+    the OpenEXR package (default R32G32B32A32_FLOAT)."""
+    if _KIND[t.shape] != "2d" or t.arrayed:
+        raise ValueError(f"texture '{name}' is {t.hlsl}: an image file gives a Texture2D")
+    if path.lower().endswith(".exr"):
+        return _texture_from_exr(name, path, fmt or "R32G32B32A32_FLOAT")
+    fmt = fmt or "R8G8B8A8_UNORM"
     try:
         from PIL import Image
     except ImportError:
         raise ValueError("reading image files needs Pillow (pip install pillow)") from None
-    if _KIND[t.shape] != "2d" or t.arrayed:
-        raise ValueError(f"texture '{name}' is {t.hlsl}: an image file gives a Texture2D")
     try:
         with Image.open(path) as im:
             rgba = np.asarray(im.convert("RGBA"), dtype=np.uint8)
@@ -583,81 +662,41 @@ def texture_from_image(name: str, t, path: str, fmt: str = "R8G8B8A8_UNORM") -> 
     return Texture.with_mips("2d", f, rgba, name=name)
 
 
-# --- structured and typed buffers (read-only) -------------------------------------------------
-
-@dataclass(frozen=True)
-class BoundBuffer:
-    """A StructuredBuffer<T> / Buffer<T>: the elements as leaves with the element axis first
-    ({field: leaf} for structs, nested), `count` elements."""
-
-    name: str
-    element: object  # the IR element type
-    leaves: object  # np.ndarray (count, *shape), or dict field -> leaves
-    count: int
+_EXR_FORMATS = {"R32G32B32A32_FLOAT": np.float32, "R16G16B16A16_FLOAT": np.float16,
+                "R32_FLOAT": np.float32, "R16_FLOAT": np.float16}
 
 
-def bind_buffer(name: str, t, data) -> BoundBuffer:
-    """`data` for buffer variable `name` of IR type `t` (hlslc.ir.types.Buffer): a NumPy record
-    array whose fields are the struct's members (nested records for nested structs; matrices
-    as (rows, cols) fields in HLSL order), or a plain array (count, *shape) for a non-struct
-    element."""
-    from hlslc.ir.types import Struct
+def _texture_from_exr(name: str, path: str, fmt: str) -> Texture:
+    """An EXR image's R, G, B, A channels (a luminance-only file's Y in R, G and B; absent
+    channels read 0, alpha 1, as a D3D format's missing components do), row 0 = the top
+    scanline of the data window (EXR's and D3D's v = 0), stored as `fmt` -- float32 keeps
+    EXR's half and float pixels exactly, float16 rounds float pixels to nearest even."""
+    from hlslc.texture.formats import lookup
 
-    if t.writable:
-        raise ValueError(f"'{name}' ({t.hlsl}): writable buffers are not supported by the "
-                         "NumPy backend yet")
-    if t.kind == "byteaddress":
-        raise ValueError(f"'{name}': ByteAddressBuffer is not supported by the NumPy backend "
-                         "yet")
-    a = np.asarray(data)
-    if a.ndim == 0:
-        raise ValueError(f"buffer '{name}' needs an array of elements")
-
-    def leaves(arr, et, where):
-        from hlslc.run import contract
-
-        if isinstance(et, Struct):
-            names = arr.dtype.names or ()
-            out = {}
-            for f in et.fields:
-                if f.name not in names:
-                    raise ValueError(f"buffer '{name}': the record array has no field "
-                                     f"'{where}{f.name}' (fields: {', '.join(names) or 'none'})")
-                out[f.name] = leaves(arr[f.name], f.type, f"{where}{f.name}.")
-            return out
-        want = contract.leaf_shape(et)
-        if arr.shape[1:] != tuple(want):
-            raise ValueError(f"buffer '{name}': '{where.rstrip('.') or 'elements'}' has shape "
-                             f"{arr.shape[1:]} per element; {et.hlsl} needs {tuple(want)}")
-        return arr
-    return BoundBuffer(name, t.element, leaves(a, t.element, ""), a.shape[0])
+    dtype = _EXR_FORMATS.get(fmt)
+    if dtype is None:
+        raise ValueError(f"an EXR file gives float texels: use one of "
+                         f"{', '.join(_EXR_FORMATS)}, not {fmt}")
+    try:
+        import OpenEXR
+    except ImportError:
+        raise ValueError("reading EXR files needs the OpenEXR package (pip install openexr, or "
+                         "hlslc's [exr] extra)") from None
+    try:
+        channels = {k: np.asarray(v.pixels)
+                    for k, v in OpenEXR.File(path, separate_channels=True).channels().items()}
+    except (OSError, RuntimeError, ValueError) as exc:
+        raise ValueError(f"cannot read EXR image '{path}' for texture '{name}': {exc}") from None
+    if "R" not in channels and "Y" in channels:
+        channels.update(R=channels["Y"], G=channels["Y"], B=channels["Y"])
+    if not any(c in channels for c in "RGBA"):
+        raise ValueError(f"EXR image '{path}' has no R, G, B, A or Y channel (channels: "
+                         f"{', '.join(sorted(channels)) or 'none'})")
+    shape = next(iter(channels.values())).shape
+    planes = [channels.get(c, np.full(shape, 1.0 if c == "A" else 0.0)).astype(np.float64)
+              for c in "RGBA"]
+    f = lookup(fmt)
+    texels = np.stack(planes[:f.components], axis=-1).astype(dtype)
+    return Texture.with_mips("2d", f, texels, name=name)
 
 
-class BufferMethods:
-    """Element reads and lengths of bound buffers (mixed into the runtime)."""
-
-    def buf_load(self, b, i):
-        """b[i] for per-lane (or lane-invariant) indices; out of range reads 0 (D3D)."""
-        if not isinstance(b, BoundBuffer):
-            raise ValueError("a buffer operand is not bound to buffer data")
-        idx = np.asarray(i).astype(np.int64)
-        ok = (idx >= 0) & (idx < b.count)
-        ic = np.where(ok, idx, 0)
-
-        def pick(leaf, et):
-            from hlslc.ir.types import Struct, scalar_of
-
-            if isinstance(et, Struct):
-                return {f.name: pick(leaf[f.name], f.type) for f in et.fields}
-            kind = scalar_of(et).kind
-            dtype = self.F if kind.is_float else np.dtype(
-                {"bool": np.bool_, "int": np.int32, "uint": np.uint32}[kind.value])
-            v = np.asarray(leaf)[ic]  # (*lanes, *shape)
-            v = np.where(ok.reshape(ok.shape + (1,) * (v.ndim - ok.ndim)), v, 0)
-            return np.moveaxis(v, tuple(range(idx.ndim)),
-                               tuple(range(v.ndim - idx.ndim, v.ndim))).astype(dtype)
-        return pick(b.leaves, b.element)
-
-    @staticmethod
-    def BufferLength(b):
-        return np.array([b.count], np.uint32)

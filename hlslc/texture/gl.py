@@ -12,7 +12,9 @@ The D3D -> GL mapping:
 * Filter: MIN/MAG point|linear -> GL_NEAREST|GL_LINEAR, MIP point|linear ->
   *_MIPMAP_NEAREST|*_MIPMAP_LINEAR; ANISOTROPIC -> LINEAR_MIPMAP_LINEAR with
   GL_TEXTURE_MAX_ANISOTROPY 1, the reference's documented fallback; COMPARISON_* ->
-  GL_COMPARE_REF_TO_TEXTURE with ComparisonFunc (both compare `reference OP texel`).
+  GL_COMPARE_REF_TO_TEXTURE with ComparisonFunc (both compare `reference OP texel`);
+  MINIMUM_*/MAXIMUM_* -> GL_TEXTURE_REDUCTION_MODE_ARB = GL_MIN/GL_MAX
+  (ARB_texture_filter_minmax; a clear error on a driver without it).
 * AddressU/V/W: WRAP -> GL_REPEAT, MIRROR -> GL_MIRRORED_REPEAT, CLAMP -> GL_CLAMP_TO_EDGE,
   BORDER -> GL_CLAMP_TO_BORDER, MIRROR_ONCE -> GL_MIRROR_CLAMP_TO_EDGE (GL 4.4 core).
 * MipLODBias -> GL_TEXTURE_LOD_BIAS, MinLOD/MaxLOD -> GL_TEXTURE_MIN/MAX_LOD, BorderColor ->
@@ -68,6 +70,9 @@ _NEAREST, _LINEAR = 0x2600, 0x2601
 _MIN_FILTERS = {(False, False): 0x2700, (True, False): 0x2701, (False, True): 0x2702,
                 (True, True): 0x2703}  # (min linear, mip linear)
 _CUBE_SEAMLESS = 0x884F
+# ARB_texture_filter_minmax: GL_TEXTURE_REDUCTION_MODE_ARB with GL_MIN / GL_MAX
+_REDUCTION_MODE, _GL_MIN, _GL_MAX = 0x9366, 0x8007, 0x8008
+_EXTENSIONS: dict[str, bool] = {}
 SCRATCH_UNIT = 31  # texture unit used while making textures (GL 4.3 has at least 48)
 
 _u, _i, _f, _p = ctypes.c_uint, ctypes.c_int, ctypes.c_float, ctypes.c_void_p
@@ -85,7 +90,8 @@ _SIGS = {
     "glSamplerParameterf": (_u, _u, _f), "glSamplerParameterfv": (_u, _u, ctypes.POINTER(_f)),
     "glGenBuffers": (_i, ctypes.POINTER(_u)), "glDeleteBuffers": (_i, ctypes.POINTER(_u)),
     "glBufferData": (_u, ctypes.c_ssize_t, _p, _u), "glBindBufferBase": (_u, _u, _u),
-    "glGetError": (),
+    "glGetError": (), "glGetIntegerv": (_u, ctypes.POINTER(_i)), "glGetStringi": (_u, _u),
+    "glTexBuffer": (_u, _u, _u),
 }
 _FUNCS: dict = {}
 
@@ -100,7 +106,7 @@ def gl(name: str):
         addr = egl.eglGetProcAddress(name.encode())
         if not addr:
             raise RuntimeError(f"the GL driver has no {name}")
-        restype = _u if name == "glGetError" else None
+        restype = {"glGetError": _u, "glGetStringi": ctypes.c_char_p}.get(name)
         fn = ctypes.CFUNCTYPE(restype, *_SIGS[name])(addr)
         _FUNCS[name] = fn
     return fn
@@ -228,6 +234,21 @@ def _apply(desc: SamplerDesc, obj: int, pi, pf, pfv) -> None:
     pf(obj, 0x84FE, 1.0)
     pi(obj, 0x884C, 0x884E if desc.comparison else 0)
     pi(obj, 0x884D, COMPARE[desc.ComparisonFunc])
+    if desc.reduction is not None:
+        if not has_extension("GL_ARB_texture_filter_minmax"):
+            raise ValueError(f"sampler {desc.name or desc.Filter}: MINIMUM_/MAXIMUM_ filters "
+                             "need GL_ARB_texture_filter_minmax, which this GL driver lacks")
+        pi(obj, _REDUCTION_MODE, _GL_MIN if desc.reduction == "min" else _GL_MAX)
+
+
+def has_extension(name: str) -> bool:
+    """Whether the current context advertises extension `name` (glGetStringi)."""
+    if name not in _EXTENSIONS:
+        count = _i()
+        gl("glGetIntegerv")(0x821D, ctypes.byref(count))  # GL_NUM_EXTENSIONS
+        get = gl("glGetStringi")
+        _EXTENSIONS[name] = any(get(0x1F03, k) == name.encode() for k in range(count.value))
+    return _EXTENSIONS[name]
 
 
 def bind(unit: int, texture: GLTexture, sampler: GLSampler) -> None:
@@ -254,6 +275,11 @@ def bind_records(records, resources, cache=None) -> dict:
         return hit[1]
 
     for rb in records:
+        if rb.kind.startswith("RW"):
+            raise ValueError(f"'{rb.name}' ({rb.kind}): GL eval does not bind RW textures or "
+                             "buffers yet (their contents would not come back); evaluate "
+                             "with --backend numpy, which hands RW buffers back "
+                             "(docs/textures.md)")
         if rb.unit == "storage":
             value = resources.get(rb.name)
             if value is None:
@@ -262,9 +288,20 @@ def bind_records(records, resources, cache=None) -> dict:
             buf = obj(value, lambda v, rb=rb: StorageBuffer(rb, v))
             buf.bind(rb.binding)
             continue
-        if rb.unit != "texture" or rb.glsl_type.endswith("Buffer"):
-            raise ValueError(f"'{rb.name}' ({rb.kind}): the GL runtime binds textures and "
-                             "structured buffers only (no typed buffers or images yet)")
+        if rb.unit == "texture" and rb.glsl_type.endswith("samplerBuffer"):
+            value = resources.get(rb.name)
+            if value is None or getattr(value, "leaves", None) is None:
+                raise ValueError(f"'{rb.name}' ({rb.kind}) is not bound: give its elements as "
+                                 f"'{rb.name}' (an array, one row per element)")
+            obj(value, lambda v, rb=rb: TypedBuffer(rb, v)).use(rb.binding)
+            continue
+        if rb.unit != "texture":
+            raise ValueError(f"'{rb.name}' ({rb.kind}): GL eval binds textures and buffers "
+                             f"only, not '{rb.unit}' resources")
+        if "MS" in rb.glsl_type:
+            raise ValueError(f"'{rb.name}' ({rb.kind}): GL eval does not bind multisample "
+                             "textures (GL uploads no texels into one: glTexStorage2DMultisample"
+                             " takes no data); evaluate with --backend numpy")
         value = resources.get(rb.name)
         if value is None:
             raise ValueError(f"texture '{rb.name}' is not bound: give its mip levels as "
@@ -306,7 +343,10 @@ class StorageBuffer:
         if leaves is None:
             raise ValueError(f"'{rb.name}': bind a BoundBuffer (hlslc.run.np_texture."
                              "bind_buffer) or give a record array")
-        raw = pack_structured(element, leaves, count) or b"\0" * 16
+        if getattr(data, "raw", False):  # a ByteAddressBuffer: its words as they are
+            raw = np.asarray(leaves, "<u4").tobytes() or b"\0" * 16
+        else:
+            raw = pack_structured(element, leaves, count) or b"\0" * 16
         name = _u()
         gl("glGenBuffers")(1, ctypes.byref(name))
         self.glo = name.value
@@ -322,6 +362,67 @@ class StorageBuffer:
         if self.glo:
             name = _u(self.glo)
             gl("glDeleteBuffers")(1, ctypes.byref(name))
+            self.glo = 0
+
+
+# GL_TEXTURE_BUFFER internal formats of Buffer<T>'s 32-bit elements, by (kind, components)
+_TBO_FORMATS = {("float", 1): 0x822E, ("float", 2): 0x8230, ("float", 3): 0x8815,
+                ("float", 4): 0x8814, ("int", 1): 0x8235, ("int", 2): 0x823B,
+                ("int", 3): 0x8D83, ("int", 4): 0x8D82, ("uint", 1): 0x8236,
+                ("uint", 2): 0x823C, ("uint", 3): 0x8D71, ("uint", 4): 0x8D70}
+_TEXTURE_BUFFER = 0x8C2A
+
+
+class TypedBuffer:
+    """A read-only Buffer<T> as a GL buffer texture (samplerBuffer / texelFetch): the
+    elements as 32-bit T, one texel each (R32F .. RGBA32UI by T), so texelFetch(i) returns
+    element i unconverted -- D3D's typed buffer of the matching R32* format.  An index past
+    the end reads 0 on D3D (and the NumPy runtime); GL leaves it undefined without robust
+    buffer access."""
+
+    def __init__(self, rb, data) -> None:
+        from hlslc.ir.types import Vector, scalar_of
+
+        element = data.element
+        kind = scalar_of(element).kind.value
+        comps = element.size if isinstance(element, Vector) else 1
+        key = ({"half": "float", "bool": "uint"}.get(kind, kind), comps)
+        if key not in _TBO_FORMATS:
+            raise ValueError(f"'{rb.name}': {rb.kind} has no GL buffer-texture format")
+        dtype = {"float": np.float32, "int": np.int32, "uint": np.uint32}[key[0]]
+        raw = np.ascontiguousarray(np.asarray(data.leaves).astype(dtype)).tobytes()
+        raw = raw or b"\0" * 16
+        gl("glGetError")()
+        name = _u()
+        gl("glGenBuffers")(1, ctypes.byref(name))
+        self.buffer = name.value
+        gl("glBindBuffer")(_TEXTURE_BUFFER, self.buffer)
+        data_buf = ctypes.create_string_buffer(raw, len(raw))
+        gl("glBufferData")(_TEXTURE_BUFFER, len(raw), data_buf, 0x88E4)  # GL_STATIC_DRAW
+        gl("glBindBuffer")(_TEXTURE_BUFFER, 0)
+        tex = _u()
+        gl("glGenTextures")(1, ctypes.byref(tex))
+        self.glo = tex.value
+        gl("glActiveTexture")(0x84C0 + SCRATCH_UNIT)
+        gl("glBindTexture")(_TEXTURE_BUFFER, self.glo)
+        gl("glTexBuffer")(_TEXTURE_BUFFER, _TBO_FORMATS[key], self.buffer)
+        _check(f"making buffer texture '{rb.name}'")
+        self._units: set[int] = set()
+
+    def use(self, unit: int) -> None:
+        gl("glActiveTexture")(0x84C0 + unit)
+        gl("glBindTexture")(_TEXTURE_BUFFER, self.glo)
+        self._units.add(unit)
+
+    def release(self) -> None:
+        if self.glo:
+            for unit in sorted(self._units):
+                gl("glActiveTexture")(0x84C0 + unit)
+                gl("glBindTexture")(_TEXTURE_BUFFER, 0)
+            name = _u(self.glo)
+            gl("glDeleteTextures")(1, ctypes.byref(name))
+            buf = _u(self.buffer)
+            gl("glDeleteBuffers")(1, ctypes.byref(buf))
             self.glo = 0
 
 

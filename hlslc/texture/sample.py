@@ -23,6 +23,9 @@ Stage: runtime library (textures).  Written from the D3D11.3 functional specific
    weight to each of the three real ones (7.18.12, the reference behaviour).
 5. SampleCmp (22.4.19): the reference is quantized to the format, each tap becomes
    1 if (reference OP texel.R) else 0, and those are filtered: PCF.
+6. MINIMUM_/MAXIMUM_ filters (D3D11.2 min/max filtering): the same footprint -- both mip
+   levels of a MIP_LINEAR sample, every tap of a linear one -- but the component-wise min
+   (max) of the texels that have a non-zero weight replaces the weighted sum.
 
 ANISOTROPIC filters are evaluated as MIN_MAG_MIP_LINEAR with the isotropic LOD: a documented
 deviation (the spec's anisotropic LOD uses the minor axis; GL drivers filter along the major
@@ -109,7 +112,11 @@ def filter_at_lod(tex: Texture, sampler: SamplerDesc, loc, layer, lod, *, offset
     ref = None
     if compare is not None:
         ref = quantize(tex.format, np.broadcast_to(np.asarray(compare, np.float64), (n,)))
-    out = np.zeros((n,) if ref is not None else (n, 4), np.float64)
+    red = sampler.reduction
+    if red is not None:  # MINIMUM_/MAXIMUM_: the extreme texel of the whole footprint
+        out = np.full((n, 4), np.inf if red == "min" else -np.inf)
+    else:
+        out = np.zeros((n,) if ref is not None else (n, 4), np.float64)
     for level, weight in ((level_a, 1.0 - w_hi), (level_b, w_hi)):
         for k in np.unique(level):
             sel = (level == k) & (weight > 0)
@@ -121,6 +128,10 @@ def filter_at_lod(tex: Texture, sampler: SamplerDesc, loc, layer, lod, *, offset
                     val = filter_level(tex, sampler, int(k), loc[part], layer[part], lin,
                                        None if offset is None else _rows(offset, part),
                                        None if ref is None else ref[part])
+                    if red is not None:
+                        pick = np.minimum if red == "min" else np.maximum
+                        out[part] = pick(out[part], val)
+                        continue
                     w = weight[part] if ref is not None else weight[part][:, None]
                     out[part] += w * val
     return out.astype(dtype)
@@ -254,6 +265,13 @@ def filter_level(tex: Texture, sampler: SamplerDesc, level: int, loc, layer, lin
     else:
         taps, weights = _point_taps(tex, sampler, level, loc, layer, offset)
     vals = _fetch(tex, sampler, level, taps, None if ref is None else 0, ref)
+    if sampler.reduction is not None:
+        # D3D11.2 min/max filtering: the component-wise min (max) of the texels the filter
+        # would weight, those of zero weight left out (a linear tap exactly on a texel centre)
+        live = (weights > 0)[..., None]
+        if sampler.reduction == "min":
+            return np.min(np.where(live, vals, np.inf), axis=0)
+        return np.max(np.where(live, vals, -np.inf), axis=0)
     if ref is not None:
         return np.sum(weights * vals, axis=0)
     return np.sum(weights[..., None] * vals, axis=0)

@@ -29,11 +29,10 @@ from __future__ import annotations
 
 import json
 import math
-import tomllib
 from dataclasses import dataclass, field
 
 from hlslc.diagnostics import CompileError, Diagnostic
-from hlslc.scene.locate import key_positions
+from hlslc.scene.locate import KeyedReader, key_positions, kind_of, load_toml, read_text
 from hlslc.source import SourceFile, Span
 
 FLT_MAX = 3.402823466e38  # D3D11_FLOAT32_MAX
@@ -47,7 +46,11 @@ _BASE_FILTERS = {
     "MIN_MAG_LINEAR_MIP_POINT": 0x14, "MIN_MAG_MIP_LINEAR": 0x15,
     "MIN_MAG_ANISOTROPIC_MIP_POINT": 0x54, "ANISOTROPIC": 0x55,
 }
-FILTERS = {**_BASE_FILTERS, **{f"COMPARISON_{k}": v | 0x80 for k, v in _BASE_FILTERS.items()}}
+# Bits 7-8 are the reduction (D3D11.2 / D3D12_FILTER_REDUCTION_TYPE): 0 standard, 1 comparison,
+# 2 minimum, 3 maximum (the MINIMUM_/MAXIMUM_ min/max filters of tiled resources).
+FILTERS = {**_BASE_FILTERS, **{f"COMPARISON_{k}": v | 0x80 for k, v in _BASE_FILTERS.items()},
+           **{f"MINIMUM_{k}": v | 0x100 for k, v in _BASE_FILTERS.items()},
+           **{f"MAXIMUM_{k}": v | 0x180 for k, v in _BASE_FILTERS.items()}}
 ADDRESS_MODES = ("WRAP", "MIRROR", "CLAMP", "BORDER", "MIRROR_ONCE")
 COMPARISON_FUNCS = ("NEVER", "LESS", "EQUAL", "LESS_EQUAL", "GREATER", "NOT_EQUAL",
                     "GREATER_EQUAL", "ALWAYS")
@@ -128,7 +131,12 @@ class SamplerDesc:
 
     @property
     def comparison(self) -> bool:
-        return bool(self.code & 0x80)
+        return (self.code >> 7) == 1
+
+    @property
+    def reduction(self) -> str | None:
+        """'min' / 'max' for the MINIMUM_ / MAXIMUM_ filters, None for the weighted average."""
+        return {2: "min", 3: "max"}.get(self.code >> 7)
 
     @property
     def address(self) -> tuple[str, str, str]:
@@ -141,21 +149,8 @@ FIELDS = {f: f for f in ("Filter", "AddressU", "AddressV", "AddressW", "MipLODBi
 
 # --- files ------------------------------------------------------------------------------------
 
-class _Reader:
+class _Reader(KeyedReader):
     """Checks a parsed sampler document; every error points at the key it is about."""
-
-    def __init__(self, text: str, path: str, positions: dict) -> None:
-        self.file = SourceFile(path, text)
-        self.positions = positions
-
-    def error(self, where: tuple, message: str) -> CompileError:
-        for n in range(len(where), -1, -1):
-            pos = self.positions.get(tuple(where[:n]))
-            if pos is not None:
-                line, col, length = pos
-                return CompileError([Diagnostic("error", message,
-                                                Span(self.file, line, col, length))])
-        return CompileError([Diagnostic("error", message, Span(self.file, 1, 1))])
 
     def read(self, doc) -> dict[str, SamplerDesc]:
         if not isinstance(doc, dict) or not doc:
@@ -190,12 +185,8 @@ class _Reader:
             kind, allowed = enums[key]
             canon = _canonical(kind, value, allowed) if isinstance(value, str) else None
             if canon is None:
-                extra = ""
-                if isinstance(value, str) and value.upper().removeprefix(
-                        "D3D11_FILTER_").startswith(("MINIMUM_", "MAXIMUM_")):
-                    extra = "; the MINIMUM_/MAXIMUM_ reduction filters are not supported"
                 raise self.error(where, f"{key} = {value!r} is not one of "
-                                 f"{', '.join(allowed)}{extra}")
+                                 f"{', '.join(allowed)}")
             return canon
         if key == "BorderColor":
             if not isinstance(value, list) or len(value) != 4 or \
@@ -212,7 +203,7 @@ class _Reader:
             if value.strip().upper() in table:
                 return table[value.strip().upper()]
         if not _is_number(value):
-            raise self.error(where, f"{key} must be a number, not {_kind_of(value)}")
+            raise self.error(where, f"{key} must be a number, not {kind_of(value)}")
         return float(value)
 
 
@@ -263,11 +254,6 @@ def _is_number(v) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
-def _kind_of(value) -> str:
-    return {bool: "a boolean", str: "a string", list: "a list", dict: "a table"}.get(
-        type(value), type(value).__name__)
-
-
 def parse_samplers(text: str, path: str = "<samplers>") -> dict[str, SamplerDesc]:
     """Sampler descriptors from TOML or JSON text (JSON when it starts with '{')."""
     file = SourceFile(path, text)
@@ -278,32 +264,8 @@ def parse_samplers(text: str, path: str = "<samplers>") -> dict[str, SamplerDesc
             raise CompileError([Diagnostic("error", f"invalid JSON: {exc.msg}",
                                            Span(file, exc.lineno, exc.colno))]) from None
         return _Reader(text, path, json_key_positions(text)).read(doc)
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        msg = str(exc)
-        line, col = getattr(exc, "lineno", None), getattr(exc, "colno", None)
-        if line is None:  # before Python 3.14 the position is only in the message
-            import re
-
-            m = re.search(r"\(at line (\d+), column (\d+)\)", msg)
-            line, col = (int(m.group(1)), int(m.group(2))) if m else (1, 1)
-            msg = msg[:m.start()].strip() if m else msg
-        raise CompileError([Diagnostic("error", f"invalid TOML: {msg}",
-                                       Span(file, line, col))]) from None
-    return _Reader(text, path, key_positions(text)).read(doc)
+    return _Reader(text, path, key_positions(text)).read(load_toml(text, file))
 
 
 def load_samplers(path: str) -> dict[str, SamplerDesc]:
-    try:
-        with open(path, "rb") as fh:
-            data = fh.read()
-    except OSError as exc:
-        raise CompileError([Diagnostic("error", f"cannot open sampler file '{path}': "
-                                       f"{exc.strerror or exc}", None)]) from None
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise CompileError([Diagnostic("error", f"sampler file '{path}' is not valid UTF-8",
-                                       None)]) from None
-    return parse_samplers(text.replace("\r\n", "\n"), path)
+    return parse_samplers(read_text(path, "sampler file"), path)

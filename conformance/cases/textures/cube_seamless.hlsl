@@ -2,7 +2,7 @@
 // function = "F"
 // tags = ["textures"]
 // lanes = 512
-// executors = ["numpy", "gl"]
+// executors = ["numpy", "gl", "glslang"]
 // [inputs.dir]
 // gen = "cubedir"
 // size = 8

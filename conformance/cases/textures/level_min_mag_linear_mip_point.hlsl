@@ -2,7 +2,7 @@
 // function = "SampleModes"
 // tags = ["textures", "filter", "address"]
 // lanes = 512
-// executors = ["numpy", "gl"]
+// executors = ["numpy", "gl", "glslang"]
 // [inputs.uv]
 // gen = "texel"
 // size = 8

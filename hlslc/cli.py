@@ -126,6 +126,9 @@ _COMPILE_OPTIONS = (
     ("--glsl-version", dict(dest="glsl_version", type=int, choices=(430, 450), default=430)),
     ("--remap-depth", dict(dest="remap_depth", action="store_true",
                            help="GLSL: map D3D clip-space depth [0,1] to GL's [-1,1]")),
+    ("--lenient-unreachable", dict(
+        dest="lenient_unreachable", action="store_true",
+        help="as FXC: errors in functions the entry point never reaches are warnings")),
     ("--fp", dict(dest="fp", choices=("d3d", "ieee"), default="d3d",
                   help="NumPy: floating-point rules of the emitted code")),
     ("--stable", dict(dest="stable", action="store_true",
@@ -241,7 +244,7 @@ def _eval_options(ev: argparse.ArgumentParser) -> None:
     ev.add_argument("--samplers", metavar="FILE",
                     help="sampler states in D3D terms, TOML or JSON (docs/textures.md)")
     ev.add_argument("--texture", action="append", default=[], metavar="NAME=IMAGE[:FORMAT]",
-                    help="bind an image file (PNG, ...) to Texture2D NAME, full mip chain")
+                    help="bind an image file (PNG, EXR, ...) to Texture2D NAME, full mip chain")
     ev.add_argument("--quads", action="store_true",
                     help="the lanes are 2x2 pixel quads, quad-major (derivatives, Sample)")
 

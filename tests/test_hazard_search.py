@@ -142,3 +142,18 @@ def test_without_entry_the_note_is_static(tmp_path, capsys):
     src.write_text("float F(float a, float b) { return a / b; }\n")
     assert main(["check", str(src), "--hazards"]) == 0
     assert "read off the expression" in capsys.readouterr().out
+
+
+def test_one_emission_serves_both_fp_modes(found):
+    """The search loads each module in d3d and ieee mode: the second mode's text is the first's
+    with its header rewritten (hlslc.run.np.module_source), and must equal a fresh emission."""
+    from hlslc.back.numpy import emit_numpy
+    from hlslc.run.np import module_source
+
+    m, _hz, _fs = found
+    fresh = compile_file(str(DEFAULT), Options(entry="PS", profile="ps_5_0")).module
+    assert module_source(fresh, "d3d") == emit_numpy(fresh, fp="d3d")
+    assert module_source(fresh, "ieee") == emit_numpy(fresh, fp="ieee")
+    other = compile_file(str(DEFAULT), Options(entry="PS", profile="ps_5_0")).module
+    assert module_source(other, "ieee") == emit_numpy(other, fp="ieee")
+    assert module_source(other, "d3d") == emit_numpy(other, fp="d3d")

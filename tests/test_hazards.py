@@ -122,3 +122,18 @@ def test_stable_flag_parses(flag, capsys):
     if flag == "eval":
         argv += ["-F", "PS", "--inputs", "x.npz", "-o", "y.npz"]
     assert build_parser(argv).parse_args(argv).stable is True
+
+
+def test_messages_quote_the_source(tmp_path, capsys):
+    """Operands are quoted as written (spacing, `0.0f`, a span that runs past its line)."""
+    src = tmp_path / "q.hlsl"
+    src.write_text("float F(float a, float b, float c) { return a / (b  -  c); }\n"
+                   "float3 G(float3 u, float3 v) { return normalize(u +\n v * 2); }\n"
+                   "float H(float x, float y) { return pow(max(x, 0.0f), y); }\n")
+    assert main(["check", str(src), "--hazards"]) == 0
+    out = capsys.readouterr().out
+    assert f"{src}:1:45: warning: division by b  -  c, which can be zero" in out
+    assert "note: triggered by: b == c (read off" in out
+    assert f"{src}:2:39: warning: normalize(u + ...) is NaN" in out
+    assert "note: triggered by: u = -(v * 2) (read off" in out
+    assert "warning: pow(max(x, 0.0f), y) is NaN at pow(0, 0)" in out

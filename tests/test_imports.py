@@ -51,8 +51,8 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("hlslc.diagnostics",),
     ("hlslc.preprocess", "hlslc.ir"),  # the text stage, and the IR every later stage speaks
     ("hlslc.values",),
-    # The TOML key locator of scene files, shared with the sampler files of hlslc.texture (it
-    # imports nothing of hlslc).
+    # The TOML key locator and reading helpers of scene files, shared with the sampler files of
+    # hlslc.texture (it imports only hlslc.source and hlslc.diagnostics).
     ("hlslc.scene.locate",),
     ("hlslc.layout",),
     # Textures and samplers: the sampling reference and its GL objects (which pack structured

@@ -29,6 +29,12 @@ How (all of it one seeded, deterministic computation):
    d3d and ieee, float64, and float32 under `--stable`, so the reported output is the
    shader's, not the probe's.
 
+Cost: lanes are cheap and calls are not (~2 ms each, an emission 15-30 ms), so the search is
+a few batched calls -- every start and constructed input in one, per minimization step one
+float32 call for the live sites and one float64 call for the slopes of those that did not hit
+(a site stops at its first trigger), every witness's probe values and deciding inputs in one
+call each; each module is emitted once for both fp modes and the `--stable` module made once.
+
 Invariants: the probe module is used only for the search; every reported value comes from the
 original module through `hlslc.run.np.load_function`.  Results are deterministic for a given
 seed.  Only float inputs are searched (ints and bools keep their start value).
@@ -278,11 +284,14 @@ class _Space:
         self.dim = off
         self.uniform_names = {name for _, name in pm.uniforms}
 
-    def arrays(self, x: np.ndarray, dtype) -> dict[str, np.ndarray]:
-        """The wrapper's inputs for the rows of x (a function without inputs runs one lane:
-        x then has one row)."""
-        n = x.shape[0]
-        out = {key: x[:, off:off + size].reshape((n,) + shape).astype(dtype)
+    def arrays(self, x: np.ndarray, dtype, lanes_last: bool = False) -> dict[str, np.ndarray]:
+        """The wrapper's inputs for the rows of x, or for the columns of x when `lanes_last`
+        (a function without inputs runs one lane: x then has one row)."""
+        n = x.shape[1] if lanes_last else x.shape[0]
+        # Converted once, lanes last: each leaf is then a view the runtime takes as it is
+        # (rows of lanes, the evaluation dtype), not a strided slice converted twice.
+        xt = x.astype(dtype, copy=False) if lanes_last else np.ascontiguousarray(x.T, dtype=dtype)
+        out = {key: np.moveaxis(xt[off:off + size].reshape(shape + (n,)), -1, 0)
                for key, _t, shape, off, size, _s in self.leaves}
         for key, (shape, kind) in self.fixed.items():
             out[key] = np.zeros((n,) + shape, dtype=np.int32 if kind.is_integer else bool)
@@ -313,41 +322,50 @@ class _Space:
     def project(self, x: np.ndarray) -> np.ndarray:
         """The semantic ranges: NORMAL inputs unit length, SV_POSITION.w = 1; float32."""
         x = x.astype(np.float32).astype(np.float64)
+        normals = False
         for _key, _t, _shape, off, size, sem in self.leaves:
             sem = (sem or "").upper()
             if sem.startswith("NORMAL"):
                 x[:, off:off + size] = _unit(x[:, off:off + size])
+                normals = True
             elif sem.startswith("SV_POSITION") and size == 4:
                 x[:, off + 3] = 1.0
-        return x.astype(np.float32).astype(np.float64)
+        # Only a unit vector needs rounding again (1.0 is a float32)
+        return x.astype(np.float32).astype(np.float64) if normals else x
 
     def constructed(self, base: np.ndarray) -> tuple[np.ndarray, list[tuple[str, ...]]]:
         """Rows from one start: each free leaf at the extremes, each pair of same-shaped
         leaves made equal or opposite (a NORMAL input paired too: parallel vectors); with
         the leaves each row changed."""
-        rows, changed = [], []
+        # Each row as (leaf, offset, size, source offset or -1, sign, constant), then all
+        # rows written at once: ten thousand rows copied one by one cost more than their
+        # evaluation.
+        specs: list[tuple] = []
         free = [lf for lf in self.leaves if not (lf[5] or "").upper().startswith(
             ("NORMAL", "SV_POSITION"))]
         normals = [lf for lf in self.leaves if (lf[5] or "").upper().startswith("NORMAL")]
-
-        def row(key, off, size, value) -> None:
-            r = base.copy()
-            r[off:off + size] = value
-            rows.append(r)
-            changed.append((key,))
-
+        normal_keys = {(n[0], n[3]) for n in normals}
         for i, (k, _t, shape, off, size, _s) in enumerate(free):
             for v in _EXTREMES:
-                row(k, off, size, v)
+                specs.append((k, off, size, -1, 0.0, v))
             for k2, _t2, shape2, off2, size2, _s2 in free[i + 1:] + normals:
                 if shape2 == shape:
                     for sign in (1.0, -1.0):
-                        row(k, off, size, sign * base[off2:off2 + size2])
-                        if (k2, off2) not in [(n[0], n[3]) for n in normals]:
-                            row(k2, off2, size2, sign * base[off:off + size])
-        if not rows:
+                        specs.append((k, off, size, off2, sign, 0.0))
+                        if (k2, off2) not in normal_keys:
+                            specs.append((k2, off2, size2, off, sign, 0.0))
+        if not specs:
             return np.empty((0, self.dim)), []
-        return np.array(rows), changed
+        _k, offs, sizes, srcs, signs, consts = (np.array(c) for c in zip(*specs, strict=True))
+        sizes = sizes.astype(np.intp)
+        rows = np.repeat(base[None], len(specs), axis=0)
+        r = np.repeat(np.arange(len(specs)), sizes)
+        within = np.arange(int(sizes.sum())) - np.repeat(np.cumsum(sizes) - sizes, sizes)
+        src = np.repeat(srcs, sizes)
+        copied = np.repeat(signs, sizes) * base[np.where(src >= 0, src + within, 0)]
+        rows[r, np.repeat(offs, sizes) + within] = np.where(src >= 0, copied,
+                                                            np.repeat(consts, sizes))
+        return rows, [(spec[0],) for spec in specs]
 
     def split(self, x: np.ndarray) -> tuple[dict, dict]:
         """One lane as (varyings, uniforms) of the original entry."""
@@ -402,17 +420,21 @@ class _Eval:
         self.space = _Space(pm.module.function(pm.entry).sig, pm)
         self.count = 0
 
-    def probes(self, x: np.ndarray, which: str = "32") -> dict[int, tuple]:
-        """hazard index -> (best, val, big) per lane of x."""
+    def probes(self, x: np.ndarray, which: str = "32", lanes_last: bool = False
+               ) -> dict[int, tuple]:
+        """hazard index -> (best, val, big) per lane of x (its rows; its columns when
+        `lanes_last`, the layout `_perturbed` builds)."""
         dtype = np.float32 if which == "32" else np.float64
         out: dict[int, list] = {i: [[], [], []] for i, _ in self.pm.probes}
-        step = 8192
-        for s in range(0, x.shape[0], step):
-            res = self.ev[which](self.space.arrays(x[s:s + step], dtype), {})
+        step = 32768  # one call for every batch the search makes (a call costs ~2 ms)
+        n = x.shape[1] if lanes_last else x.shape[0]
+        for s in range(0, n, step):
+            part = x[:, s:s + step] if lanes_last else x[s:s + step]
+            res = self.ev[which](self.space.arrays(part, dtype, lanes_last), {})
             for i, pr in self.pm.probes:
                 for j, var in enumerate((pr.best, pr.val, pr.big)):
                     out[i][j].append(np.asarray(res["o_" + var.name], dtype=np.float64))
-        self.count += x.shape[0]
+        self.count += n
         return {i: tuple(np.concatenate(parts) for parts in v) for i, v in out.items()}
 
 
@@ -485,17 +507,18 @@ def search(module: ir.Module, hazards, *, seed: int = 0, starts: int = 8,
             and (i, _CONDITIONS[pr.rule][0]) not in found]
     if todo and iterations:
         found.update(_minimize(ev, x0, todo, iterations))
-    findings = []
-    for i, h in enumerate(hazards):
-        ws, seen = [], []
+    tried = ev.count
+    picked = []  # (site, condition, x, how, changed); an input meeting two conditions: once
+    for i in range(len(hazards)):
+        seen = []
         for cond in _CONDITIONS.get(rules.get(i), ()):
             if (i, cond) in found and not any(np.array_equal(found[(i, cond)][0], x)
                                               for x in seen):
-                seen.append(found[(i, cond)][0])  # one input meeting two conditions: once
-                ws.append(_witness(module, ev, i, cond, *found[(i, cond)], h))
-        ws = tuple(ws)
-        findings.append(Finding(reached.get(i, False), ws, ev.count))
-    return findings
+                seen.append(found[(i, cond)][0])
+                picked.append((i, cond, *found[(i, cond)]))
+    ws = list(zip((j for j, *_ in picked), _witnesses(module, ev, picked), strict=True))
+    return [Finding(reached.get(i, False), tuple(w for j, w in ws if j == i), tried)
+            for i in range(len(hazards))]
 
 
 def _minimize(ev: _Eval, x0: np.ndarray, todo: list[tuple[int, str]], iterations: int) -> dict:
@@ -512,29 +535,36 @@ def _minimize(ev: _Eval, x0: np.ndarray, todo: list[tuple[int, str]], iterations
     conds = dict(todo)
     xs = {i: np.vstack([x0, x0]) for i, _c in todo}
     found: dict[tuple[int, str], tuple] = {}
-    eye = np.vstack([np.zeros(sp.dim), np.eye(sp.dim)])
+    start = np.vstack([x0, x0])
     for it in range(iterations):
         live = [i for i, c in todo if (i, c) not in found]
         if not live:
             break
-        # One float64 call for the slopes of every live site: each row and its D neighbours.
-        base = np.vstack([xs[i] for i in live])
-        h = 1e-6 * np.maximum(1.0, np.abs(base))
-        pert = base[:, None, :] + h[:, None, :] * eye[None]
-        p64 = ev.probes(pert.reshape(-1, sp.dim), "64")
-        p32 = ev.probes(base)
+        # First the float32 residuals of every live site's rows (one call): a site whose
+        # rows hit stops here, before its slopes are paid for.
+        p32 = ev.probes(np.vstack([xs[i] for i in live]))
+        stepping = []
         for k, i in enumerate(live):
-            rows = slice(k * 2 * s, (k + 1) * 2 * s)
-            best, val, big = (a[rows] for a in p32[i])
+            best, val, big = (a[k * 2 * s:(k + 1) * 2 * s] for a in p32[i])
             hit = np.flatnonzero(_condition(rules[i], conds[i], best, big, val))
             if hit.size:  # the witness that moved least from its start
-                moved = np.abs(xs[i][hit] - np.vstack([x0, x0])[hit]).max(axis=1)
+                moved = np.abs(xs[i][hit] - start[hit]).max(axis=1)
                 j = int(hit[np.argmin(moved)])
                 kind = "sparse " if j >= s else ""
                 found[(i, conds[i])] = (xs[i][j], f"{kind}Gauss-Newton from random start "
                                       f"{j % s}, {it} step{'s' if it != 1 else ''}", ())
-                continue
-            v64 = p64[i][1].reshape(len(live), 2 * s, sp.dim + 1, -1)[k]
+            elif it + 1 < iterations:  # a step is taken only where it is tried again
+                stepping.append((i, best, val))
+        if not stepping:
+            continue
+        # One float64 call for the slopes of every stepping site: each row and its D
+        # neighbours.
+        base = np.vstack([xs[i] for i, _b, _v in stepping])
+        h = 1e-6 * np.maximum(1.0, np.abs(base))
+        p64 = ev.probes(_perturbed(base, h), "64", lanes_last=True)
+        for k, (i, best, val) in enumerate(stepping):
+            rows = slice(k * 2 * s, (k + 1) * 2 * s)
+            v64 = p64[i][1].reshape(len(stepping), 2 * s, sp.dim + 1, -1)[k]
             jac = (v64[:, 1:, :] - v64[:, :1, :]) / h[rows][:, :, None]  # (2S, D, n)
             jac = np.nan_to_num(np.swapaxes(jac, 1, 2), nan=0.0, posinf=0.0, neginf=0.0)
             r = np.nan_to_num(val.reshape(2 * s, -1), nan=0.0)
@@ -542,6 +572,18 @@ def _minimize(ev: _Eval, x0: np.ndarray, todo: list[tuple[int, str]], iterations
             ok = np.isfinite(step).all(axis=1) & (best < np.inf)
             xs[i] = sp.project(np.where(ok[:, None], xs[i] + step, xs[i]))
     return found
+
+
+def _perturbed(base: np.ndarray, h: np.ndarray) -> np.ndarray:
+    """Each row of `base` (R, D) followed by its D neighbours (input d moved by h[r, d]),
+    R * (D + 1) lanes, as one (D, lanes) float64 array: the lanes-last layout the runtime
+    reads without a copy.  The values are bit for bit those of base + h * eye (the row
+    itself and the unmoved inputs are base + h * 0, which turns -0 into 0)."""
+    r, d = base.shape
+    xt = np.repeat((base + h * 0.0).T[:, :, None], d + 1, axis=2)  # (D, R, D + 1)
+    idx = np.arange(d)
+    xt[idx[:, None], np.arange(r)[None, :], (idx + 1)[:, None]] = (base + h).T
+    return xt.reshape(d, r * (d + 1))
 
 
 def _min_norm(jac: np.ndarray, r: np.ndarray) -> np.ndarray:
@@ -566,49 +608,69 @@ def _sparse(jac: np.ndarray, r: np.ndarray) -> np.ndarray:
     return out
 
 
-def _witness(module, ev: _Eval, i: int, cond: str, x: np.ndarray, how: str, changed: tuple,
-             hazard) -> Witness:
+def _witnesses(module, ev: _Eval, picked: list) -> list[Witness]:
+    """The Witness of each picked (site, condition, input, how, changed), all of them from
+    one probe call and one float64 call for the deciding leaves; the outputs from the original
+    module, each fp mode loaded once (a call per witness and mode: the uniforms differ)."""
+    from hlslc.passes.pipeline import user_rewrites
     from hlslc.run import np as run_np
 
+    if not picked:
+        return []
     sp = ev.space
-    p = ev.probes(x[None])[i]
-    condition, argument = _describe(cond, float(p[0][0]), float(p[2][0]))
-    varyings, uniforms = sp.split(x)
+    xs = np.array([x for _i, _c, x, _h, _ch in picked])
+    p = ev.probes(xs)
+    deciding = _deciding(ev, [i for i, *_ in picked], xs)
     name = module.entry.name
-    outputs = {}
-    for label, kw in (("float32 d3d", {"dtype": "float32", "fp": "d3d"}),
-                      ("float32 ieee", {"dtype": "float32", "fp": "ieee"}),
-                      ("float64", {"dtype": "float64", "fp": "ieee"}),
-                      ("--stable", {"dtype": "float32", "fp": "d3d", "stable": True})):
-        fn = run_np.load_function(module, name, **kw)
-        res = fn({k: np.asarray(v)[None] for k, v in varyings.items()}, uniforms)
-        outputs[label] = {k: np.asarray(a, np.float64)[0] for k, a in res.items()
-                          if np.asarray(a).dtype.kind == "f"}
-    shown = tuple(dict.fromkeys(
-        [k[len(_PREFIX):] if k.startswith(_PREFIX) else k for k in changed] +
-        list(_deciding(ev, i, x))))[:6]
-    return Witness(condition, how, varyings, uniforms, shown, outputs, argument)
+    # The entry's own functions only (what the compile module holds besides -- the other
+    # stage's entry, say -- would be emitted for nothing); their code, so their values, are
+    # those of the whole module.
+    module = reachable(module)
+    stable = user_rewrites(module, stable=True)
+    fns = {label: run_np.load_function(m, name, dtype=d, fp=fp) for label, m, d, fp in (
+        ("float32 d3d", module, "float32", "d3d"), ("float32 ieee", module, "float32", "ieee"),
+        ("float64", module, "float64", "ieee"), ("--stable", stable, "float32", "d3d"))}
+    out = []
+    for k, (i, cond, x, how, changed) in enumerate(picked):
+        condition, argument = _describe(cond, float(p[i][0][k]), float(p[i][2][k]))
+        varyings, uniforms = sp.split(x)
+        lanes = {key: np.asarray(v)[None] for key, v in varyings.items()}
+        outputs = {}
+        for label, fn in fns.items():
+            res = fn(lanes, uniforms)
+            outputs[label] = {key: np.asarray(a, np.float64)[0] for key, a in res.items()
+                              if np.asarray(a).dtype.kind == "f"}
+        shown = tuple(dict.fromkeys(
+            [c[len(_PREFIX):] if c.startswith(_PREFIX) else c for c in changed] +
+            list(deciding[k])))[:6]
+        out.append(Witness(condition, how, varyings, uniforms, shown, outputs, argument))
+    return out
 
 
-def _deciding(ev: _Eval, i: int, x: np.ndarray, limit: int = 6) -> tuple:
-    """The input leaves the site's argument depends on at x (largest slope first)."""
+def _deciding(ev: _Eval, sites: list[int], xs: np.ndarray, limit: int = 6) -> list[tuple]:
+    """Per row of xs: the input leaves its site's argument depends on there (largest slope
+    first), from one float64 call over every row and its D neighbours."""
     sp = ev.space
     if sp.dim == 0:
-        return ()
-    h = 1e-6 * np.maximum(1.0, np.abs(x))
-    pert = x[None] + np.vstack([np.zeros(sp.dim), np.diag(h)])
-    best, val, _big = ev.probes(pert, "64")[i]
-    v = np.nan_to_num(val.reshape(sp.dim + 1, -1))
-    slope = np.abs(v[1:] - v[:1]).sum(axis=1) / h
-    b = np.nan_to_num(best, posinf=0.0)
-    slope += np.abs(b[1:] - b[0]) / h
-    weights = []
-    for key, _t, _shape, off, size, _s in sp.leaves:
-        w = float(slope[off:off + size].max()) if size else 0.0
-        if w > 0:
-            weights.append((-w, key))
-    keys = [k[len(_PREFIX):] if k.startswith(_PREFIX) else k for _, k in sorted(weights)]
-    return tuple(keys[:limit])
+        return [() for _ in sites]
+    h = 1e-6 * np.maximum(1.0, np.abs(xs))  # (K, D)
+    got = ev.probes(_perturbed(xs, h), "64", lanes_last=True)
+    out = []
+    for k, i in enumerate(sites):
+        rows = slice(k * (sp.dim + 1), (k + 1) * (sp.dim + 1))
+        best, val = got[i][0][rows], got[i][1][rows]
+        v = np.nan_to_num(val.reshape(sp.dim + 1, -1))
+        slope = np.abs(v[1:] - v[:1]).sum(axis=1) / h[k]
+        b = np.nan_to_num(best, posinf=0.0)
+        slope += np.abs(b[1:] - b[0]) / h[k]
+        weights = []
+        for key, _t, _shape, off, size, _s in sp.leaves:
+            w = float(slope[off:off + size].max()) if size else 0.0
+            if w > 0:
+                weights.append((-w, key))
+        keys = [c[len(_PREFIX):] if c.startswith(_PREFIX) else c for _, c in sorted(weights)]
+        out.append(tuple(keys[:limit]))
+    return out
 
 
 def render_value(v) -> str:

@@ -89,24 +89,26 @@ def _definitions(f: ir.Function) -> dict[int, list[ir.Expr]]:
 
 
 def _name(e: ir.Expr) -> str:
-    """A short source-like name of an operand, for messages."""
+    """An operand as the user wrote it, for messages: the source text its span covers (file,
+    line, column and length; an operand from a macro expansion quotes the invocation), with
+    ' ...' where the span runs past its line.  Without a span (a node a pass made): a
+    variable's name, else 'the operand'."""
+    s = e.span
+    if s is not None:
+        line = s.file.line_text(s.line)
+        text = line[s.col - 1:s.col - 1 + s.length].strip()
+        if text:
+            return text if s.col - 1 + s.length <= len(line) else text + " ..."
     while isinstance(e, (ir.Splat, ir.Convert)):
         e = e.value
-    if isinstance(e, ir.Load):
-        return e.var.name
-    if isinstance(e, ir.Member):
-        return f"{_name(e.base)}.{e.name}"
-    if isinstance(e, ir.Index):
-        return f"{_name(e.base)}[...]"
-    if isinstance(e, ir.Binary):
-        return f"{_name(e.lhs)} {e.op} {_name(e.rhs)}"
-    if isinstance(e, ir.Intrinsic):
-        return f"{e.name}({', '.join(_name(a) for a in e.args)})"
-    if isinstance(e, ir.Unary):
-        return f"{e.op}{_name(e.operand)}"
-    if isinstance(e, ir.Literal):
-        return repr(e.value)
-    return "the operand"
+    return e.var.name if isinstance(e, ir.Load) and e.span is None else "the operand"
+
+
+def _negated(e: ir.Expr) -> str:
+    """-operand, parenthesized unless the operand is a name or a member/element of one."""
+    text = _name(e)
+    simple = text.replace(".", "").replace("[", "").replace("]", "").replace("_", "")
+    return f"-{text}" if simple.isalnum() else f"-({text})"
 
 
 def _semantic(e: ir.Expr) -> str | None:
@@ -155,7 +157,7 @@ def _normalize(e: ir.Intrinsic, env):
     parts = _values(v, env)
     trigger = f"{_name(v)} = 0"
     if len(parts) == 1 and isinstance(parts[0], ir.Binary) and parts[0].op == "+":
-        trigger = f"{_name(parts[0].lhs)} = -{_name(parts[0].rhs)}"
+        trigger = f"{_name(parts[0].lhs)} = {_negated(parts[0].rhs)}"
     return (f"normalize({_name(v)}) is NaN when its operand is zero (and 0 when |v|^2 "
             "overflows)", trigger)
 

@@ -7,14 +7,24 @@ document -- table headers, array-of-tables headers, `key = value` lines, inline 
 maps every key path to where its key starts, with array-of-tables entries numbered from 0:
 `[[lights]]` twice and `type = ...` under the second gives ('lights', 1, 'type').
 
-Invariants: only used on text tomllib has already accepted, so it may assume valid TOML; it
-never raises; keys it cannot place (inside multi-line strings, say) are simply absent, and the
-caller falls back to the nearest enclosing path that is present.
+The readers of such files (scene files, hlslc.scene.schema; sampler files, hlslc.texture.sampler)
+share the rest of the reading here: `read_text` (the file's text, or an error naming it),
+`load_toml` (tomllib's syntax errors as `FILE:LINE:COL:
+error:` diagnostics), `KeyedReader` (a semantic error at the key it is about, or the nearest
+enclosing key that has a position) and `kind_of` (a value's kind in messages).
+
+Invariants: `key_positions` is only used on text tomllib has already accepted, so it may assume
+valid TOML; it never raises; keys it cannot place (inside multi-line strings, say) are simply
+absent, and the caller falls back to the nearest enclosing path that is present.  tomllib is
+imported only when a file is read (the runtimes import the sampler module without reading one).
 """
 
 from __future__ import annotations
 
 import re
+
+from hlslc.diagnostics import CompileError, Diagnostic
+from hlslc.source import SourceFile, Span
 
 Position = tuple[int, int, int]  # 1-based line, 1-based column, length in columns
 
@@ -104,3 +114,64 @@ def key_positions(text: str) -> dict[tuple, Position]:
             _inline_keys(path, value, lineno, m.end(), out)
             depth = _depth_change(value)
     return out
+
+
+def read_text(path: str, what: str) -> str:
+    """The UTF-8 text of the `what` file at `path` ('scene', 'sampler file'), line ends as
+    '\\n'; a file that cannot be read or decoded is a CompileError naming it."""
+    try:
+        with open(path, "rb") as fh:
+            data = fh.read()
+    except OSError as exc:
+        raise CompileError([Diagnostic("error", f"cannot open {what} '{path}': "
+                                       f"{exc.strerror or exc}", None)]) from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise CompileError([Diagnostic("error", f"{what} '{path}' is not valid UTF-8",
+                                       None)]) from None
+    return text.replace("\r\n", "\n")
+
+
+def load_toml(text: str, file: SourceFile) -> dict:
+    """The TOML document of `text`; a syntax error is a CompileError at its line and column."""
+    import tomllib
+
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        msg = str(exc)
+        line, col = getattr(exc, "lineno", None), getattr(exc, "colno", None)
+        if line is None:  # before Python 3.14 the position is only in the message
+            m = re.search(r"\(at line (\d+), column (\d+)\)", msg)
+            line, col = (int(m.group(1)), int(m.group(2))) if m else (1, 1)
+            msg = msg[:m.start()].strip() if m else msg
+        raise CompileError([Diagnostic("error", f"invalid TOML: {msg}",
+                                       Span(file, line, col))]) from None
+
+
+class KeyedReader:
+    """The base of a checker of a parsed document whose errors point at their key: `positions`
+    maps key paths to (line, column, length), by default `key_positions(text)`."""
+
+    def __init__(self, text: str, path: str, positions: dict | None = None) -> None:
+        self.file = SourceFile(path, text)
+        self.path = path
+        self.positions = key_positions(text) if positions is None else positions
+
+    def error(self, where: tuple, message: str) -> CompileError:
+        """`message` at key path `where`, or at the nearest enclosing path with a position
+        (line 1, column 1 when none has one)."""
+        for n in range(len(where), -1, -1):
+            pos = self.positions.get(tuple(where[:n]))
+            if pos is not None:
+                line, col, length = pos
+                return CompileError([Diagnostic("error", message,
+                                                Span(self.file, line, col, length))])
+        return CompileError([Diagnostic("error", message, Span(self.file, 1, 1))])
+
+
+def kind_of(value) -> str:
+    """What a TOML or JSON value is, for messages: 'a boolean', 'a string', 'a list'..."""
+    return {bool: "a boolean", str: "a string", list: "a list", dict: "a table"}.get(
+        type(value), type(value).__name__)

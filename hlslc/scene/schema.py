@@ -18,16 +18,13 @@ from __future__ import annotations
 import copy
 import math
 import os
-import tomllib
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from hlslc.diagnostics import CompileError, Diagnostic
 from hlslc.reference.scene import DEFAULT_LIGHT, Camera, Mesh, look_at_lh, perspective_fov_lh
 from hlslc.scene import meshes
-from hlslc.scene.locate import key_positions
-from hlslc.source import SourceFile, Span
+from hlslc.scene.locate import KeyedReader, kind_of, load_toml, read_text
 
 MAX_LIGHTS = 16
 MAX_DIR_LIGHTS = 3
@@ -189,22 +186,8 @@ def compose(t: dict) -> np.ndarray:
 # --- reading --------------------------------------------------------------------------------
 
 
-class _Reader:
+class _Reader(KeyedReader):
     """Checks the parsed document; every error points at the key it is about."""
-
-    def __init__(self, text: str, path: str) -> None:
-        self.file = SourceFile(path, text)
-        self.path = path
-        self.positions = key_positions(text)
-
-    def error(self, where: tuple, message: str) -> CompileError:
-        for n in range(len(where), -1, -1):
-            pos = self.positions.get(tuple(where[:n]))
-            if pos is not None:
-                line, col, length = pos
-                return CompileError([Diagnostic("error", message,
-                                                Span(self.file, line, col, length))])
-        return CompileError([Diagnostic("error", message, Span(self.file, 1, 1))])
 
     def keys(self, table: dict, where: tuple, allowed) -> None:
         for k in table:
@@ -216,7 +199,7 @@ class _Reader:
         if isinstance(value, bool) or not isinstance(value, (int, float)) or \
                 (integer and not isinstance(value, int)):
             want = "an integer" if integer else "a number"
-            raise self.error(where, f"'{where[-1]}' must be {want}, not {_kind_of(value)}")
+            raise self.error(where, f"'{where[-1]}' must be {want}, not {kind_of(value)}")
         if not math.isfinite(value):
             raise self.error(where, f"'{where[-1]}' must be finite")
         if (lo is not None and value < lo) or (hi is not None and value > hi):
@@ -231,7 +214,7 @@ class _Reader:
         if not isinstance(value, list) or len(value) not in sizes:
             want = " or ".join(f"{s} numbers" for s in sizes)
             raise self.error(where, f"'{where[-1]}' must be a list of {want}, not "
-                             f"{_kind_of(value)}")
+                             f"{kind_of(value)}")
         return np.array([self.number(v, where) for v in value], dtype=np.float64)
 
     def table(self, doc: dict, key: str, where: tuple = ()) -> dict:
@@ -455,39 +438,10 @@ class _Reader:
                          "translate or camera.eye|target)")
 
 
-def _kind_of(value) -> str:
-    return {bool: "a boolean", str: "a string", list: "a list", dict: "a table"}.get(
-        type(value), type(value).__name__)
-
-
 def parse_scene(text: str, path: str = "<scene>") -> Scene:
     reader = _Reader(text, path)
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        msg = str(exc)
-        line, col = getattr(exc, "lineno", None), getattr(exc, "colno", None)
-        if line is None:  # before Python 3.14 the position is only in the message
-            import re
-
-            m = re.search(r"\(at line (\d+), column (\d+)\)", msg)
-            line, col = (int(m.group(1)), int(m.group(2))) if m else (1, 1)
-            msg = msg[:m.start()].strip() if m else msg
-        raise CompileError([Diagnostic("error", f"invalid TOML: {msg}",
-                                       Span(reader.file, line, col))]) from None
-    return reader.read(doc)
+    return reader.read(load_toml(text, reader.file))
 
 
 def load_scene(path: str) -> Scene:
-    try:
-        with open(path, "rb") as fh:
-            data = fh.read()
-    except OSError as exc:
-        raise CompileError([Diagnostic("error", f"cannot open scene '{path}': "
-                                       f"{exc.strerror or exc}", None)]) from None
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise CompileError([Diagnostic("error", f"scene '{path}' is not valid UTF-8",
-                                       None)]) from None
-    return parse_scene(text.replace("\r\n", "\n"), path)
+    return parse_scene(read_text(path, "scene"), path)

@@ -439,3 +439,35 @@ def test_texture_arrays_indexed_per_lane():
     assert np.array_equal(got["return"], want)
     with pytest.raises(ValueError, match="resource array index 3 is out of range"):
         load_function(m, "Level")({"uv": uv, "i": np.full(n, 3, np.uint32)}, resources=res)
+
+
+def test_bias_and_cmp_on_texture_arrays_indexed_per_lane():
+    """SampleBias and SampleCmp with a per-lane `gMaps[i]` (the split path) give on each lane
+    what `gMaps[k]` with a literal k gives there (the plain path)."""
+    src = """
+    Texture2D gMaps[2] : register(t0);
+    SamplerState gsam : register(s0);
+    SamplerComparisonState gcmp : register(s1);
+    float4 Bias(float2 uv, uint i) { return gMaps[i].SampleBias(gsam, uv, 0.75); }
+    float Cmp(float2 uv, uint i) { return gMaps[i].SampleCmp(gcmp, uv, 0.5); }
+    float4 Bias0(float2 uv) { return gMaps[0].SampleBias(gsam, uv, 0.75); }
+    float4 Bias1(float2 uv) { return gMaps[1].SampleBias(gsam, uv, 0.75); }
+    float Cmp0(float2 uv) { return gMaps[0].SampleCmp(gcmp, uv, 0.5); }
+    float Cmp1(float2 uv) { return gMaps[1].SampleCmp(gcmp, uv, 0.5); }
+    """
+    m = compile_source(src, "a.hlsl").module
+    maps = [_tex(30 + k) for k in range(2)]
+    res = {"gMaps": maps, "gsam": SamplerDesc(AddressU="WRAP", AddressV="WRAP"),
+           "gcmp": SamplerDesc(Filter="COMPARISON_MIN_MAG_MIP_LINEAR", ComparisonFunc="LESS")}
+    w = h = 8
+    ys, xs = np.mgrid[0:h, 0:w]
+    uv = np.stack([xs * 0.09, ys * 0.06], -1).reshape(-1, 2)[quad_order(w, h)]
+    # Whole quads share an index, as a draw's per-instance material index does.
+    idx = np.repeat(np.arange(w * h // 4) % 2, 4).astype(np.uint32)
+    for fn in ("Bias", "Cmp"):
+        got = load_function(m, fn, dtype="float64")({"uv": uv, "i": idx}, resources=res,
+                                                    quads=True)["return"]
+        for k in (0, 1):
+            one = load_function(m, f"{fn}{k}", dtype="float64")({"uv": uv}, resources=res,
+                                                                quads=True)["return"]
+            assert np.array_equal(got[idx == k], one[idx == k]), (fn, k)

@@ -314,7 +314,8 @@ class TextureMethods:
         return self._sample(t, s, coord, offset, ddx=dx, ddy=dy,
                             bias=self._lane_values(bias, lanes))
 
-    def _grad_bias(self, t, s, coord, ddx, ddy, bias, offset=None):
+    def _grad_with(self, key, t, s, coord, ddx, ddy, value, offset):
+        # Quad gradients given explicitly plus one per-lane operand (`bias` or `compare`).
         k, a = self._shape(t)
         _, lanes = self._rows(t, coord, k + a)
         rows_x, _ = self._rows(t, ddx, k)
@@ -322,17 +323,13 @@ class TextureMethods:
         n = int(np.prod(lanes))
         return self._sample(t, s, coord, offset, ddx=np.broadcast_to(rows_x, (n, k)),
                             ddy=np.broadcast_to(rows_y, (n, k)),
-                            bias=self._lane_values(bias, lanes))
+                            **{key: self._lane_values(value, lanes)})
+
+    def _grad_bias(self, t, s, coord, ddx, ddy, bias, offset=None):
+        return self._grad_with("bias", t, s, coord, ddx, ddy, bias, offset)
 
     def _grad_cmp(self, t, s, coord, ddx, ddy, ref, offset=None):
-        k, a = self._shape(t)
-        _, lanes = self._rows(t, coord, k + a)
-        rows_x, _ = self._rows(t, ddx, k)
-        rows_y, _ = self._rows(t, ddy, k)
-        n = int(np.prod(lanes))
-        return self._sample(t, s, coord, offset, ddx=np.broadcast_to(rows_x, (n, k)),
-                            ddy=np.broadcast_to(rows_y, (n, k)),
-                            compare=self._lane_values(ref, lanes))
+        return self._grad_with("compare", t, s, coord, ddx, ddy, ref, offset)
 
     def SampleLevel(self, t, s, coord, lod, offset=None):
         if isinstance(t, _PerLane) or isinstance(s, _PerLane):

@@ -143,18 +143,9 @@ def check_stages(lw, entry: ir.Signature | None) -> None:
     function the entry point reaches, at the first such use."""
     if entry is None or lw.stage in (None, "cs"):
         return
-    by_sig = {f.sig: f for f in lw.functions}
-    seen: set[ir.Signature] = set()
-    stack = [entry]
-    while stack:
-        sig = stack.pop()
-        if sig in seen:
-            continue
-        seen.add(sig)
-        info = by_sig.get(sig)
+    for _sig, info in lw.reached_from(entry):
         if info is None or info.body is None:
             continue
-        stack.extend(reversed([c for c, _ in info.calls]))
         for n in nodes(info.body):
             what = None
             if isinstance(n, ir.Load) and n.var.kind is ir.VarKind.SHARED:

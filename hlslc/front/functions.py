@@ -158,23 +158,32 @@ class FunctionLowering:
 
     # --- whole-program checks -----------------------------------------------------------------
 
+    def reached_from(self, entry: ir.Signature) -> list[tuple[ir.Signature, FuncInfo | None]]:
+        """The functions `entry` reaches through calls, the entry first, depth first with
+        each function's callees in call order; with each its FuncInfo (None for a signature
+        without one).  The one walk the stage checks and `--lenient-unreachable` share."""
+        by_sig = {f.sig: f for f in self.functions}
+        seen: set[ir.Signature] = set()
+        order: list[tuple[ir.Signature, FuncInfo | None]] = []
+        stack = [entry]
+        while stack:
+            sig = stack.pop()
+            if sig in seen:
+                continue
+            seen.add(sig)
+            info = by_sig.get(sig)
+            order.append((sig, info))
+            if info is not None:
+                stack.extend(reversed([callee for callee, _span in info.calls]))
+        return order
+
     def demote_unreachable(self, entry: ir.Signature | None) -> None:
         """`--lenient-unreachable` (FXC's leniency): the errors reported inside the body of a
         function the entry point never reaches become warnings that say so.  Errors outside
         function bodies (declarations, signatures, the call graph) stay errors."""
         if entry is None:
             return
-        by_sig = {f.sig: f for f in self.functions}
-        reached: set[ir.Signature] = set()
-        todo = [entry]
-        while todo:
-            sig = todo.pop()
-            if sig in reached:
-                continue
-            reached.add(sig)
-            f = by_sig.get(sig)
-            if f is not None:
-                todo.extend(callee for callee, _span in f.calls)
+        reached = {sig for sig, _info in self.reached_from(entry)}
         demote: dict[int, str] = {}
         for info, found in self._body_diags:
             if info.sig in reached:

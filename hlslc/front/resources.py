@@ -233,19 +233,7 @@ def check_stages(lw, entry: ir.Signature | None) -> None:
     uses = getattr(lw, "_pixel_uses", None)
     if entry is None or not uses or lw.stage in (None, "ps"):
         return
-    by_sig = {f.sig: f for f in lw.functions}
-    seen: set[ir.Signature] = set()
-    order: list[ir.Signature] = []
-    stack = [entry]
-    while stack:
-        sig = stack.pop()
-        if sig in seen:
-            continue
-        seen.add(sig)
-        order.append(sig)
-        info = by_sig.get(sig)
-        if info is not None:
-            stack.extend(reversed([c for c, _ in info.calls]))
+    order = [sig for sig, _info in lw.reached_from(entry)]
     profile = {"vs": "vertex", "cs": "compute", "gs": "geometry", "hs": "hull",
                "ds": "domain"}.get(lw.stage, lw.stage) + " shader"
     for sig in order:

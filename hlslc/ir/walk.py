@@ -72,3 +72,22 @@ def map_children(node, fn):
             if new is not value:
                 changes[name] = new
     return replace(node, **changes) if changes else node
+
+
+def map_bottom_up(root: ir.Expr, fn) -> ir.Expr:
+    """`root` rebuilt leaves first: each node's operands are rewritten, then `fn(old, new)`
+    (`new` = `old` with the rewritten operands) gives its replacement.  Iterative, so
+    expression depth costs no Python stack; a node shared by several parents is rewritten
+    once."""
+    done: dict[int, ir.Expr] = {}
+    stack: list[tuple[ir.Expr, bool]] = [(root, False)]
+    while stack:
+        e, ready = stack.pop()
+        if id(e) in done:
+            continue
+        if ready:
+            done[id(e)] = fn(e, map_children(e, lambda c: done[id(c)]))
+        else:
+            stack.append((e, True))
+            stack.extend((c, False) for c in children(e))
+    return done[id(root)]

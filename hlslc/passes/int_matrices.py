@@ -47,7 +47,7 @@ from hlslc.ir.types import (
     scalar_of,
     vector,
 )
-from hlslc.ir.walk import map_children, nodes
+from hlslc.ir.walk import map_bottom_up, map_children, nodes
 from hlslc.record import replace
 
 
@@ -180,18 +180,7 @@ class _Rows:
         return _as_rows(self.expr(root))
 
     def expr(self, root: ir.Expr) -> ir.Expr:
-        done: dict[int, ir.Expr] = {}
-        stack: list[tuple[ir.Expr, bool]] = [(root, False)]
-        while stack:
-            e, ready = stack.pop()
-            if id(e) in done:
-                continue
-            if ready:
-                done[id(e)] = self.node(e, map_children(e, lambda c: done[id(c)]))
-            else:
-                stack.append((e, True))
-                stack.extend((c, False) for c in _expr_children(e))
-        return done[id(root)]
+        return map_bottom_up(root, self.node)
 
     def node(self, old: ir.Expr, e: ir.Expr) -> ir.Expr:
         """`e` (= `old` with its operands rewritten) in held form."""

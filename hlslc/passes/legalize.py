@@ -47,7 +47,7 @@ from hlslc.ir.types import (
     vector,
     with_scalar,
 )
-from hlslc.ir.walk import children, map_children
+from hlslc.ir.walk import map_bottom_up, map_children
 from hlslc.record import replace
 
 
@@ -294,18 +294,7 @@ class Rewriter:
 
     def expr(self, root: ir.Expr) -> ir.Expr:
         """`root` legalized bottom-up (iteratively: expression depth costs no Python stack)."""
-        done: dict[int, ir.Expr] = {}
-        stack: list[tuple[ir.Expr, bool]] = [(root, False)]
-        while stack:
-            e, ready = stack.pop()
-            if id(e) in done:
-                continue
-            if ready:
-                done[id(e)] = self.node(map_children(e, lambda c: done[id(c)]))
-            else:
-                stack.append((e, True))
-                stack.extend((c, False) for c in children(e))
-        return done[id(root)]
+        return map_bottom_up(root, lambda _old, new: self.node(new))
 
 
 class _Legalizer(Rewriter):
